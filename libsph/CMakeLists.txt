@@ -1,0 +1,42 @@
+# libsph: the solver core (target sph::sph, links Eigen and OpenMP only) and its I/O layer
+# (target sph::io, the only place that sees nlohmann-json and HDF5).
+
+add_library(sph
+  src/kernel/kernel.cpp
+  src/particles/particle_set.cpp
+  src/particles/lattice.cpp
+  src/neighbours/neighbour_search.cpp
+  src/physics/continuity.cpp
+  src/physics/pressure_gradient.cpp
+  src/physics/morris_viscosity.cpp
+  src/physics/gravity.cpp
+  src/physics/density_diffusion.cpp
+  src/physics/particle_shifting.cpp
+  src/boundary/wall_treatment.cpp
+  src/boundary/dynamic_boundary.cpp
+  src/boundary/adami_wall.cpp
+  src/integrator/time_step.cpp
+  src/integrator/kick_drift_kick.cpp
+  src/diagnostics/flow_stats.cpp
+  src/scenario/builder.cpp
+  src/simulation/simulation.cpp
+)
+add_library(sph::sph ALIAS sph)
+target_include_directories(sph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(sph PUBLIC cxx_std_20)
+target_link_libraries(sph PUBLIC Eigen3::Eigen PRIVATE sph_warnings)
+target_link_libraries(sph PUBLIC sph_sanitizers)
+if(SPH_ENABLE_OPENMP)
+  target_link_libraries(sph PUBLIC OpenMP::OpenMP_CXX)
+endif()
+set_target_properties(sph PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(src/io)
+
+install(TARGETS sph EXPORT sphTargets)
+install(DIRECTORY include/sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_BINARY_DIR}/generated/sph/core/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sph/core)

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Wall treatments: how fixed wall particles get their density, pressure and the
+/// velocity they show the viscous term. Chosen by name.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sph/physics/tait_eos.hpp"
+#include "sph/physics/term.hpp"
+
+namespace sph::boundary {
+
+/// A wall treatment. After every drift the simulation calls update(), which sets p and ρ of
+/// the wall particles and their viscous velocities (one per wall particle).
+class WallTreatment {
+ public:
+  virtual ~WallTreatment() = default;
+  /// Registry key ("dynamic-boundary", "adami-2012").
+  virtual std::string name() const = 0;
+  /// True when wall densities evolve by the continuity equation (dynamic boundary).
+  virtual bool evolvesWallDensity() const = 0;
+  /// Sets wall p, ρ and `wallVelocity` (size wallCount) from the current fluid state.
+  /// `ctx.wallVelocity` is not read here.
+  virtual void update(const physics::PairContext& ctx, ParticleSet& particles,
+                      std::vector<Vec3>& wallVelocity) const = 0;
+};
+
+/// Builds the treatment registered under `name`; ConfigError (path
+/// "/numerics/wall_treatment") for an unknown one.
+std::unique_ptr<WallTreatment> makeWallTreatment(const std::string& name, const physics::TaitEos& eos,
+                                                 const Vec3& gravity);
+std::vector<std::string> wallTreatmentNames();
+
+}  // namespace sph::boundary

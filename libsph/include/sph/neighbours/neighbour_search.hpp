@@ -1,0 +1,76 @@
+#pragma once
+/// @file Verlet neighbour lists built on a sorted cell grid, with a skin.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sph/core/types.hpp"
+#include "sph/neighbours/domain.hpp"
+
+namespace sph {
+
+/// Neighbour lists in compressed-row form: the candidates of particle i are
+/// indices[offsets[i] .. offsets[i+1]), sorted ascending and excluding i itself. Candidates
+/// lie within cutoff + skin at build time, so every pair closer than the cutoff is present
+/// until some particle has moved more than skin/2.
+struct NeighbourList {
+  std::vector<std::size_t> offsets;  ///< size n + 1
+  std::vector<std::uint32_t> indices;
+
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {indices.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+  std::size_t pairCount() const { return indices.size(); }
+};
+
+/// Builds and maintains neighbour lists for a fixed cutoff (the kernel support).
+///
+/// Particles are binned on a grid of cells at least cutoff + skin wide (counting sort,
+/// O(N)); each particle scans the 27 (3-D) or 9 (2-D) surrounding cells. The list is rebuilt
+/// only when the largest displacement since the last build exceeds skin/2 (Verlet 1967), so
+/// the cost per step is O(N) with a small constant. Neighbour order is canonical (ascending
+/// index), so sums do not depend on when the list was built: a restarted run reproduces an
+/// uninterrupted one bit for bit.
+class NeighbourSearch {
+ public:
+  /// @param cutoff interaction radius [m] (kernel support), > 0
+  /// @param skin extra radius [m] ≥ 0 that lets a list live several steps
+  /// @throws ConfigError when a periodic axis is shorter than 3 (cutoff + skin).
+  NeighbourSearch(const Domain& domain, Real cutoff, Real skin);
+
+  /// Rebuilds the lists if any particle moved more than skin/2 since the last build, or
+  /// if `force`. Returns true when it rebuilt.
+  bool update(std::span<const Vec3> x, bool force = false);
+
+  const NeighbourList& list() const { return m_list; }
+  Real cutoff() const { return m_cutoff; }
+  Real skin() const { return m_skin; }
+  /// Number of rebuilds so far.
+  long rebuilds() const { return m_rebuilds; }
+  /// Mean candidates per particle in the current list.
+  Real meanCandidates() const;
+
+ private:
+  void build(std::span<const Vec3> x);
+  Int3 cellOf(const Vec3& x) const;
+  std::size_t linear(int cx, int cy, int cz) const {
+    return (static_cast<std::size_t>(cz) * static_cast<std::size_t>(m_cells.y()) +
+            static_cast<std::size_t>(cy)) * static_cast<std::size_t>(m_cells.x()) +
+           static_cast<std::size_t>(cx);
+  }
+
+  Domain m_domain;
+  Real m_cutoff;
+  Real m_skin;
+  Int3 m_cells = Int3::Ones();   // cells per axis
+  Vec3 m_cellSize = Vec3::Ones();
+  Vec3 m_gridLo = Vec3::Zero();
+  std::vector<Vec3> m_reference;  // positions at the last build
+  std::vector<std::uint32_t> m_sorted;      // particle indices sorted by cell
+  std::vector<std::size_t> m_cellStart;     // size cells + 1
+  std::vector<std::uint32_t> m_cellOfParticle;
+  NeighbourList m_list;
+  long m_rebuilds = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,97 @@
+#pragma once
+/// @file Simulation: the composition root of one case.
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "sph/boundary/wall_treatment.hpp"
+#include "sph/diagnostics/flow_stats.hpp"
+#include "sph/integrator/kick_drift_kick.hpp"
+#include "sph/integrator/time_step.hpp"
+#include "sph/kernel/kernel.hpp"
+#include "sph/neighbours/domain.hpp"
+#include "sph/neighbours/neighbour_search.hpp"
+#include "sph/physics/particle_shifting.hpp"
+#include "sph/physics/tait_eos.hpp"
+#include "sph/physics/term.hpp"
+#include "sph/simulation/case_config.hpp"
+
+namespace sph {
+
+/// A state to start from instead of the case's geometry: a custom initial field, or a
+/// checkpoint (then `hasAcceleration` is true and `particles.a()` holds a^n exactly).
+struct InitialState {
+  ParticleSet particles;
+  Real time = 0.0;
+  long step = 0;
+  bool hasAcceleration = false;
+};
+
+/// One case: owns the particles, the neighbour search, the physics terms, the wall
+/// treatment and the integrator, and advances them in time. Two Simulations in one
+/// process are independent (no global state).
+class Simulation final : private integrator::RateModel {
+ public:
+  /// Builds the particles from the case's geometry.
+  explicit Simulation(CaseConfig config);
+  /// Starts from a given state (custom initial field or checkpoint).
+  Simulation(CaseConfig config, InitialState initial);
+
+  /// Advances one step of Δt = min(stable Δt, dtMax) [s].
+  /// @throws NumericalError on NaN, a particle leaving the domain, or Δt collapsing.
+  void step(Real dtMax = std::numeric_limits<Real>::infinity());
+  /// Steps until time() == t exactly (the last step is shortened to land on t).
+  void advanceTo(Real t);
+
+  Real time() const { return m_time; }
+  long stepCount() const { return m_step; }
+  /// Δt of the last step [s] (0 before the first).
+  Real lastDt() const { return m_lastDt; }
+  /// Limits Δt would obey if a step were taken now.
+  integrator::TimeStepLimits timeStepLimits() const;
+
+  const ParticleSet& particles() const { return m_particles; }
+  const CaseConfig& config() const { return m_config; }
+  const Domain& domain() const { return m_domain; }
+  const NeighbourSearch& neighbours() const { return m_search; }
+  const kernel::Kernel& kernel() const { return m_kernel; }
+  const physics::TaitEos& eos() const { return m_eos; }
+  diagnostics::FlowStats stats() const { return diagnostics::flowStats(m_particles, m_eos.rho0()); }
+
+ private:
+  void initialise(bool hasAcceleration);
+  physics::PairContext pairContext() const;
+  void checkPositions();
+  void checkState() const;
+
+  // RateModel
+  void computeDensityRate(ParticleSet& particles) override;
+  void afterDrift(ParticleSet& particles) override;
+  void computeAcceleration(ParticleSet& particles) override;
+  std::size_t evolvingDensityCount(const ParticleSet& particles) const override;
+  bool computeShift(const ParticleSet& particles, Real dt, std::vector<Vec3>& shift) override;
+
+  CaseConfig m_config;
+  kernel::Kernel m_kernel;
+  physics::TaitEos m_eos;
+  Domain m_domain;
+  ParticleSet m_particles;
+  NeighbourSearch m_search;
+  std::vector<std::unique_ptr<physics::DensityRateTerm>> m_densityTerms;
+  std::vector<std::unique_ptr<physics::AccelerationTerm>> m_accelerationTerms;
+  std::unique_ptr<boundary::WallTreatment> m_walls;
+  std::unique_ptr<physics::Sun2017ParticleShifting> m_shifting;  // null when off
+  std::vector<Vec3> m_wallVelocity;
+  integrator::KickDriftKick m_integrator;
+  integrator::TimeStepParameters m_dtParams;
+  Real m_time = 0.0;
+  long m_step = 0;
+  Real m_lastDt = 0.0;
+  Real m_referenceDt = 0.0;  // Δt limits of the fluid at rest [s]
+};
+
+/// Wall thickness [m] a case uses: wall_layers × Δx, or enough whole layers to cover the
+/// kernel support when wall_layers is 0.
+Real wallThickness(const CaseConfig& config);
+
+}  // namespace sph

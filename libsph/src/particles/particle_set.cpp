@@ -1,0 +1,72 @@
+#include "sph/particles/particle_set.hpp"
+
+#include "sph/core/error.hpp"
+
+namespace sph {
+
+std::size_t ParticleSet::addFluid(const Vec3& x, const Vec3& v, Real mass, Real rho) {
+  if (wallCount() != 0) throw Error("ParticleSet: fluid particles must be added before walls");
+  m_x.push_back(x);
+  m_v.push_back(v);
+  m_a.push_back(Vec3::Zero());
+  m_rho.push_back(rho);
+  m_drho.push_back(0.0);
+  m_p.push_back(0.0);
+  m_m.push_back(mass);
+  m_kind.push_back(ParticleKind::Fluid);
+  m_id.push_back(static_cast<std::int64_t>(m_id.size()));
+  ++m_fluidCount;
+  return size() - 1;
+}
+
+std::size_t ParticleSet::addWall(const Vec3& x, Real mass, Real rho, const Vec3& vWall) {
+  m_x.push_back(x);
+  m_v.push_back(vWall);
+  m_a.push_back(Vec3::Zero());
+  m_rho.push_back(rho);
+  m_drho.push_back(0.0);
+  m_p.push_back(0.0);
+  m_m.push_back(mass);
+  m_kind.push_back(ParticleKind::Wall);
+  m_id.push_back(static_cast<std::int64_t>(m_id.size()));
+  return size() - 1;
+}
+
+std::vector<FieldInfo> ParticleSet::fieldInfo() {
+  return {{"position", "m", 3},         {"velocity", "m/s", 3}, {"acceleration", "m/s^2", 3},
+          {"density", "kg/m^3", 1},     {"pressure", "Pa", 1},  {"mass", "kg", 1},
+          {"kind", "1 (0 fluid, 1 wall)", 1}, {"id", "1", 1}};
+}
+
+Real ParticleSet::fluidMass() const {
+  Real total = 0.0;
+  for (std::size_t i = 0; i < m_fluidCount; ++i) total += m_m[i];
+  return total;
+}
+
+void ParticleSet::assign(std::vector<Vec3> x, std::vector<Vec3> v, std::vector<Vec3> a,
+                         std::vector<Real> rho, std::vector<Real> p, std::vector<Real> m,
+                         std::vector<ParticleKind> kind, std::vector<std::int64_t> id) {
+  const std::size_t n = x.size();
+  if (v.size() != n || a.size() != n || rho.size() != n || p.size() != n || m.size() != n ||
+      kind.size() != n || id.size() != n) {
+    throw Error("ParticleSet::assign: fields have different lengths");
+  }
+  std::size_t fluid = 0;
+  while (fluid < n && kind[fluid] == ParticleKind::Fluid) ++fluid;
+  for (std::size_t i = fluid; i < n; ++i) {
+    if (kind[i] != ParticleKind::Wall) throw Error("ParticleSet::assign: fluid particles must come first");
+  }
+  m_x = std::move(x);
+  m_v = std::move(v);
+  m_a = std::move(a);
+  m_rho = std::move(rho);
+  m_p = std::move(p);
+  m_m = std::move(m);
+  m_kind = std::move(kind);
+  m_id = std::move(id);
+  m_drho.assign(n, 0.0);
+  m_fluidCount = fluid;
+}
+
+}  // namespace sph

@@ -1,0 +1,240 @@
+#include "sph/simulation/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sph/core/error.hpp"
+#include "sph/neighbours/pair_loop.hpp"
+#include "sph/physics/continuity.hpp"
+#include "sph/physics/density_diffusion.hpp"
+#include "sph/physics/gravity.hpp"
+#include "sph/physics/morris_viscosity.hpp"
+#include "sph/physics/pressure_gradient.hpp"
+#include "sph/scenario/builder.hpp"
+
+namespace sph {
+namespace {
+
+// A step shorter than this fraction of the at-rest Δt means the run is diverging.
+constexpr Real kCollapseRatio = 1e-6;
+
+Real smoothingLength(const CaseConfig& c) { return c.numerics.smoothingRatio * c.numerics.spacing; }
+
+kernel::Kernel kernelOf(const CaseConfig& c) {
+  if (!(c.numerics.spacing > 0.0) || !std::isfinite(c.numerics.spacing)) {
+    throw ConfigError("/numerics/spacing", "must be finite and > 0 [m], got " + std::to_string(c.numerics.spacing));
+  }
+  return kernel::makeKernel(c.numerics.kernel, smoothingLength(c), c.numerics.dimension);
+}
+
+physics::TaitEos eosOf(const CaseConfig& c) {
+  if (!(c.fluid.soundSpeed > 0.0) || !std::isfinite(c.fluid.soundSpeed)) {
+    throw ConfigError("/fluid/sound_speed", "must be finite and > 0 [m/s], got " + std::to_string(c.fluid.soundSpeed));
+  }
+  return physics::TaitEos(c.fluid.density, c.fluid.soundSpeed, c.fluid.gamma, c.fluid.backgroundPressure);
+}
+
+Domain domainOf(const CaseConfig& c) {
+  const auto& d = c.geometry.domain;
+  return Domain(d.min, d.max, d.periodic, c.numerics.dimension);
+}
+
+ParticleSet buildFromGeometry(const CaseConfig& c, const physics::TaitEos& eos) {
+  scenario::LatticeSpec lattice;
+  lattice.dimension = c.numerics.dimension;
+  lattice.spacing = c.numerics.spacing;
+  lattice.wallThickness = wallThickness(c);
+  return scenario::buildParticles(c.geometry, lattice, eos, c.gravity);
+}
+
+std::string vecString(const Vec3& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+}  // namespace
+
+Real wallThickness(const CaseConfig& config) {
+  const Real dx = config.numerics.spacing;
+  if (config.numerics.wallLayers > 0) return config.numerics.wallLayers * dx;
+  const Real support = 2.0 * smoothingLength(config);
+  return std::ceil(support / dx - 1e-9) * dx;
+}
+
+Simulation::Simulation(CaseConfig config)
+    : m_config(std::move(config)),
+      m_kernel(kernelOf(m_config)),
+      m_eos(eosOf(m_config)),
+      m_domain(domainOf(m_config)),
+      m_particles(buildFromGeometry(m_config, m_eos)),
+      m_search(m_domain, kernel::supportRadius(m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)) {
+  initialise(false);
+}
+
+Simulation::Simulation(CaseConfig config, InitialState initial)
+    : m_config(std::move(config)),
+      m_kernel(kernelOf(m_config)),
+      m_eos(eosOf(m_config)),
+      m_domain(domainOf(m_config)),
+      m_particles(std::move(initial.particles)),
+      m_search(m_domain, kernel::supportRadius(m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)),
+      m_time(initial.time),
+      m_step(initial.step) {
+  initialise(initial.hasAcceleration);
+}
+
+void Simulation::initialise(bool hasAcceleration) {
+  const Real h = smoothingLength(m_config);
+  const auto& num = m_config.numerics;
+
+  m_densityTerms.push_back(std::make_unique<physics::Continuity>());
+  const auto& dd = num.densityDiffusion;
+  if (auto diffusion = physics::makeDensityDiffusion(dd.model, dd.delta, h, m_eos, m_config.gravity)) {
+    m_densityTerms.push_back(std::move(diffusion));
+  }
+
+  m_accelerationTerms.push_back(std::make_unique<physics::PressureGradient>());
+  if (m_config.fluid.viscosity > 0.0) {
+    m_accelerationTerms.push_back(
+        std::make_unique<physics::MorrisViscosity>(m_config.fluid.viscosity, num.viscousEtaRatio * h * h));
+  }
+  if (m_config.gravity.squaredNorm() > 0.0) {
+    m_accelerationTerms.push_back(std::make_unique<physics::Gravity>(m_config.gravity));
+  }
+  m_walls = boundary::makeWallTreatment(num.wallTreatment, m_eos, m_config.gravity);
+  m_shifting = physics::makeParticleShifting(num.particleShifting, m_kernel, num.spacing);
+
+  m_dtParams.h = h;
+  m_dtParams.c0 = m_eos.c0();
+  m_dtParams.rho0 = m_eos.rho0();
+  m_dtParams.mu = m_config.fluid.viscosity;
+  m_dtParams.cfl = num.cfl;
+
+  checkPositions();
+  m_search.update(m_particles.x(), true);
+  auto& rho = m_particles.rho();
+  auto& p = m_particles.p();
+  const std::size_t evolving = evolvingDensityCount(m_particles);
+  parallelFor(0, evolving, [&](std::size_t i) { p[i] = m_eos.pressure(rho[i]); });
+  m_walls->update(pairContext(), m_particles, m_wallVelocity);
+  if (!hasAcceleration) computeAcceleration(m_particles);
+  // State-independent reference for detecting a collapsing Δt: the limits of a fluid at rest.
+  m_referenceDt = integrator::timeStepLimits(ParticleSet{}, m_dtParams).dt();
+}
+
+physics::PairContext Simulation::pairContext() const {
+  return physics::PairContext{m_particles, m_search.list(), m_domain, m_kernel, m_wallVelocity};
+}
+
+integrator::TimeStepLimits Simulation::timeStepLimits() const {
+  return integrator::timeStepLimits(m_particles, m_dtParams);
+}
+
+void Simulation::step(Real dtMax) {
+  const integrator::TimeStepLimits limits = timeStepLimits();
+  const Real dtStable = limits.dt();
+  if (!(dtStable > kCollapseRatio * m_referenceDt)) {
+    // Find the particle driving the collapse: the largest acceleration.
+    const auto& a = m_particles.a();
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < m_particles.fluidCount(); ++i) {
+      if (a[i].squaredNorm() > a[worst].squaredNorm()) worst = i;
+    }
+    std::ostringstream msg;
+    msg << "time step collapsed to " << dtStable << " s (" << limits.binding() << " limit; at rest it would be "
+        << m_referenceDt << " s), acceleration " << vecString(a[worst]) << " m/s^2";
+    throw NumericalError(m_step + 1, m_particles.id()[worst], "time step", msg.str());
+  }
+  const Real dt = std::min(dtStable, dtMax);
+  m_integrator.step(m_particles, dt, *this);
+  m_time += dt;
+  ++m_step;
+  m_lastDt = dt;
+  checkState();
+}
+
+void Simulation::advanceTo(Real t) {
+  while (m_time < t) {
+    const Real remaining = t - m_time;
+    // Land exactly on t: shorten the last step, and split a slightly-too-long remainder in
+    // two so no step is tiny.
+    const Real dtStable = timeStepLimits().dt();
+    Real dtMax = remaining;
+    if (remaining > dtStable && remaining < 2.0 * dtStable) dtMax = 0.5 * remaining;
+    step(dtMax);
+    if (m_lastDt >= remaining) m_time = t;  // the final step: remove the sum's round-off
+  }
+}
+
+void Simulation::checkPositions() {
+  auto& x = m_particles.x();
+  const std::size_t n = m_particles.fluidCount();
+  if (m_domain.anyPeriodic()) parallelFor(0, n, [&](std::size_t i) { m_domain.wrap(x[i]); });
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(x[i].allFinite() && m_domain.contains(x[i]))) bad = std::min(bad, i);
+  }
+  if (bad < n) {
+    const bool finite = x[bad].allFinite();
+    throw NumericalError(m_step + 1, m_particles.id()[bad], "position",
+                         finite ? "left the domain at " + vecString(x[bad]) + " m" : "is not finite " + vecString(x[bad]));
+  }
+}
+
+void Simulation::checkState() const {
+  const auto& v = m_particles.v();
+  const auto& rho = m_particles.rho();
+  const std::size_t n = m_particles.fluidCount();
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(v[i].allFinite() && std::isfinite(rho[i]) && rho[i] > 0.0)) bad = std::min(bad, i);
+  }
+  if (bad < n) {
+    const bool velocityBad = !v[bad].allFinite();
+    throw NumericalError(m_step, m_particles.id()[bad], velocityBad ? "velocity" : "density",
+                         velocityBad ? "is not finite " + vecString(v[bad])
+                                     : "is " + std::to_string(rho[bad]) + " kg/m^3 (must be finite and > 0)");
+  }
+}
+
+std::size_t Simulation::evolvingDensityCount(const ParticleSet& particles) const {
+  return m_walls->evolvesWallDensity() ? particles.size() : particles.fluidCount();
+}
+
+bool Simulation::computeShift(const ParticleSet& particles, Real dt, std::vector<Vec3>& shift) {
+  if (!m_shifting) return false;
+  shift.resize(particles.fluidCount());
+  const Real uMax = diagnostics::flowStats(particles, m_eos.rho0()).maxSpeed;
+  m_shifting->computeShift(pairContext(), dt, uMax, shift);
+  return true;
+}
+
+void Simulation::computeDensityRate(ParticleSet& particles) {
+  const std::size_t count = evolvingDensityCount(particles);
+  auto& drho = particles.drho();
+  std::fill(drho.begin(), drho.begin() + static_cast<std::ptrdiff_t>(count), 0.0);
+  const physics::PairContext ctx = pairContext();
+  for (const auto& term : m_densityTerms) term->addDensityRate(ctx, count, drho);
+}
+
+void Simulation::afterDrift(ParticleSet& particles) {
+  checkPositions();
+  m_search.update(particles.x());
+  auto& rho = particles.rho();
+  auto& p = particles.p();
+  parallelFor(0, evolvingDensityCount(particles), [&](std::size_t i) { p[i] = m_eos.pressure(rho[i]); });
+  m_walls->update(pairContext(), particles, m_wallVelocity);
+}
+
+void Simulation::computeAcceleration(ParticleSet& particles) {
+  auto& a = particles.a();
+  std::fill(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(particles.fluidCount()), Vec3::Zero());
+  const physics::PairContext ctx = pairContext();
+  for (const auto& term : m_accelerationTerms) term->addAcceleration(ctx, a);
+}
+
+}  // namespace sph

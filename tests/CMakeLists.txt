@@ -1,0 +1,14 @@
+# GoogleTest suite, registered with CTest. Labels: unit, physics, integration, slow.
+include(GoogleTest)
+
+# sph_add_test(<name> LABELS <label>... SOURCES <file>... [LIBS <target>...])
+function(sph_add_test name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sph::sph ${T_LIBS} GTest::gtest_main sph_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(libsph)

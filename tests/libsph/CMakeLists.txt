@@ -1,0 +1,11 @@
+sph_add_test(kernel_test LABELS unit SOURCES kernel/kernel_test.cpp)
+sph_add_test(neighbour_search_test LABELS unit SOURCES neighbours/neighbour_search_test.cpp)
+sph_add_test(particles_test LABELS unit SOURCES particles/lattice_test.cpp)
+sph_add_test(physics_test LABELS physics SOURCES
+  physics/conservation_test.cpp
+  physics/hydrostatic_test.cpp
+  physics/poiseuille_test.cpp
+  physics/taylor_green_test.cpp)
+sph_add_test(simulation_test LABELS integration SOURCES simulation/simulation_test.cpp)
+
+add_subdirectory(io)
