@@ -20,6 +20,8 @@ add_library(sph
   src/diagnostics/flow_stats.cpp
   src/scenario/builder.cpp
   src/simulation/simulation.cpp
+  src/simulation/standard_cases.cpp
+  src/simulation/validation_checks.cpp
 )
 add_library(sph::sph ALIAS sph)
 target_include_directories(sph PUBLIC

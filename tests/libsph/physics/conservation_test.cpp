@@ -6,7 +6,7 @@
 
 #include "sph/scenario/builder.hpp"
 #include "sph/simulation/simulation.hpp"
-#include "test_cases.hpp"
+#include "sph/simulation/standard_cases.hpp"
 
 namespace sph {
 namespace {

@@ -9,58 +9,27 @@
 
 #include <cmath>
 
-#include "sph/simulation/simulation.hpp"
-#include "test_cases.hpp"
+#include "sph/simulation/standard_cases.hpp"
+#include "sph/simulation/validation_checks.hpp"
 
 namespace sph {
 namespace {
 
-struct HydrostaticResult {
-  Real maxPressureError = 0.0;  // max over depth bands of |p̄ − ρ0 g (H − y)| / (ρ0 g H)
-  Real maxExcursion = 0.0;      // max |x(t) − x(t_settle)| / Δx over the window
-  Real centreDrift = 0.0;       // |x̄(t) − x̄(t_settle)| / Δx of the fluid's centre of mass
-};
-
-HydrostaticResult runTank(const std::string& wallTreatment, int layers, Real settleTime, Real windowTime) {
+checks::HydrostaticCheck runTank(const std::string& wallTreatment, int layers, Real settleTime, Real windowTime) {
   const Real depth = 0.4;
-  const CaseConfig config = testing::hydrostaticTank2D(wallTreatment, depth, layers);
-  Simulation sim(config);
+  Simulation sim(cases::hydrostaticTank2D(wallTreatment, depth, layers));
   sim.advanceTo(settleTime);
-  const auto& ps = sim.particles();
-  const std::size_t n = ps.fluidCount();
-  const std::vector<Vec3> x0(ps.x().begin(), ps.x().begin() + static_cast<long>(n));
+  const auto& x = sim.particles().x();
+  const std::vector<Vec3> reference(x.begin(), x.begin() + static_cast<long>(sim.particles().fluidCount()));
   sim.advanceTo(settleTime + windowTime);
-
-  const Real dx = config.numerics.spacing;
-  const Real rhoGH = config.fluid.density * 9.81 * depth;
-  HydrostaticResult r;
-  // Pressure averaged over horizontal bands one particle thick; the free-surface band is
-  // left out (its particles sit at p ≈ 0 by construction).
-  std::vector<Real> sumP(static_cast<std::size_t>(layers), 0.0), count(static_cast<std::size_t>(layers), 0.0);
-  Vec3 c0 = Vec3::Zero(), c1 = Vec3::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    c0 += x0[i] / static_cast<Real>(n);
-    c1 += ps.x()[i] / static_cast<Real>(n);
-    r.maxExcursion = std::max(r.maxExcursion, (ps.x()[i] - x0[i]).norm() / dx);
-    const int band = static_cast<int>(std::floor(ps.x()[i].y() / dx));
-    if (band < 0 || band >= layers) continue;
-    sumP[static_cast<std::size_t>(band)] += ps.p()[i];
-    count[static_cast<std::size_t>(band)] += 1.0;
-  }
-  r.centreDrift = (c1 - c0).norm() / dx;
-  for (int b = 0; b < layers - 1; ++b) {
-    if (count[static_cast<std::size_t>(b)] == 0.0) continue;
-    const Real expected = config.fluid.density * 9.81 * (depth - (b + 0.5) * dx);
-    const Real mean = sumP[static_cast<std::size_t>(b)] / count[static_cast<std::size_t>(b)];
-    r.maxPressureError = std::max(r.maxPressureError, std::abs(mean - expected) / rhoGH);
-  }
+  const checks::HydrostaticCheck r = checks::hydrostaticCheck(sim, reference, depth);
   std::printf("[ %s ] max pressure error %.4f of rho g H, max excursion %.3f dx, centre-of-mass drift %.4f dx\n",
               wallTreatment.c_str(), r.maxPressureError, r.maxExcursion, r.centreDrift);
   return r;
 }
 
 TEST(HydrostaticTank, AdamiWallIsHydrostaticWithinTwoPercentAndDoesNotDrift) {
-  const HydrostaticResult r = runTank("adami-2012", 20, 1.0, 1.0);
+  const checks::HydrostaticCheck r = runTank("adami-2012", 20, 1.0, 1.0);
   EXPECT_LT(r.maxPressureError, 0.02);
   EXPECT_LT(r.centreDrift, 0.05);
   EXPECT_LT(r.maxExcursion, 1.5);
@@ -71,7 +40,7 @@ TEST(HydrostaticTank, AdamiWallIsHydrostaticWithinTwoPercentAndDoesNotDrift) {
 // the column stands on a cushion; this test holds it to what it reaches (5 %) so a
 // regression still shows.
 TEST(HydrostaticTank, DynamicBoundaryIsHydrostaticWithinFivePercentAndDoesNotDrift) {
-  const HydrostaticResult r = runTank("dynamic-boundary", 20, 1.0, 1.0);
+  const checks::HydrostaticCheck r = runTank("dynamic-boundary", 20, 1.0, 1.0);
   EXPECT_LT(r.maxPressureError, 0.05);
   EXPECT_LT(r.centreDrift, 0.05);
   EXPECT_LT(r.maxExcursion, 1.5);

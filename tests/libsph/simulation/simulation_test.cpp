@@ -7,7 +7,7 @@
 #include <omp.h>
 #endif
 
-#include "../physics/test_cases.hpp"
+#include "sph/simulation/standard_cases.hpp"
 #include "sph/core/error.hpp"
 #include "sph/simulation/simulation.hpp"
 
@@ -37,7 +37,7 @@ void expectBitwiseEqual(const ParticleSet& a, const ParticleSet& b) {
 class Restart : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Restart, FromAMidRunStateEqualsTheUninterruptedRunBitForBit) {
-  const CaseConfig config = testing::damBreak2D(GetParam());
+  const CaseConfig config = cases::damBreak2D(GetParam());
   // The uninterrupted run keeps the same schedule of stops (a checkpoint at 0.02 s): the
   // step that lands on a stop is shortened, so the schedule is part of the run.
   Simulation full(config);
@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(WallTreatments, Restart, ::testing::Values("adami-2012"
 
 #ifdef _OPENMP
 TEST(Threads, OneAndTwoThreadsGiveTheSameParticles) {
-  const CaseConfig config = testing::damBreak2D();
+  const CaseConfig config = cases::damBreak2D();
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   Simulation one(config);
@@ -74,7 +74,7 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameParticles) {
 #endif
 
 TEST(Divergence, AParticleLeavingTheDomainNamesStepParticleAndQuantity) {
-  CaseConfig config = testing::damBreak2D();
+  CaseConfig config = cases::damBreak2D();
   config.geometry.walls.clear();  // nothing holds the column: it falls out of the domain
   Simulation sim(config);
   try {
@@ -89,7 +89,7 @@ TEST(Divergence, AParticleLeavingTheDomainNamesStepParticleAndQuantity) {
 }
 
 TEST(Divergence, ANonFiniteVelocityIsReportedWithItsParticle) {
-  const CaseConfig config = testing::damBreak2D();
+  const CaseConfig config = cases::damBreak2D();
   Simulation healthy(config);
   InitialState state = snapshotOf(healthy);
   state.particles.v()[17] = Vec3(std::nan(""), 0, 0);
@@ -104,7 +104,7 @@ TEST(Divergence, ANonFiniteVelocityIsReportedWithItsParticle) {
 }
 
 TEST(Divergence, ACollapsingTimeStepIsReported) {
-  const CaseConfig config = testing::damBreak2D();
+  const CaseConfig config = cases::damBreak2D();
   Simulation healthy(config);
   InitialState state = snapshotOf(healthy);
   state.particles.a()[5] = Vec3(0, -1e18, 0);  // an absurd force: Δt would fall by 1e-7
@@ -119,7 +119,7 @@ TEST(Divergence, ACollapsingTimeStepIsReported) {
 }
 
 TEST(Simulation, AdvanceToLandsExactlyOnTheRequestedTime) {
-  Simulation sim(testing::damBreak2D());
+  Simulation sim(cases::damBreak2D());
   sim.advanceTo(0.0123);
   EXPECT_EQ(sim.time(), 0.0123);
   sim.advanceTo(0.0123);  // already there: no step

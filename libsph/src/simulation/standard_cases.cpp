@@ -1,11 +1,12 @@
-#pragma once
-// Programmatic cases shared by the physics tests: each returns a complete CaseConfig.
-#include "sph/simulation/case_config.hpp"
+#include "sph/simulation/standard_cases.hpp"
 
-namespace sph::testing {
+#include <cmath>
 
-/// 2-D tank of width W and water depth H at hydrostatic rest (validation.md §2).
-inline CaseConfig hydrostaticTank2D(const std::string& wallTreatment, Real depth, int layersOverDepth) {
+#include "sph/scenario/builder.hpp"
+
+namespace sph::cases {
+
+CaseConfig hydrostaticTank2D(const std::string& wallTreatment, Real depth, int layersOverDepth) {
   CaseConfig c;
   c.name = "hydrostatic-tank-2d";
   c.numerics.dimension = Dimension::Two;
@@ -35,14 +36,7 @@ inline CaseConfig hydrostaticTank2D(const std::string& wallTreatment, Real depth
   return c;
 }
 
-}  // namespace sph::testing
-
-namespace sph::testing {
-
-/// 2-D Poiseuille flow of Morris, Fox & Zhu (1997): channel of width L between no-slip walls
-/// at y = 0 and y = L, periodic in x, driven by a body force F along x. ν = 1e-6 m²/s,
-/// L = 1e-3 m, F = 1e-4 m/s² gives u_max = F L²/(8ν) = 1.25e-5 m/s (Re = 1.25e-2).
-inline CaseConfig poiseuille2D(int layersAcross, const std::string& wallTreatment = "adami-2012") {
+CaseConfig poiseuille2D(int layersAcross, const std::string& wallTreatment) {
   CaseConfig c;
   c.name = "poiseuille-2d";
   const Real L = 1e-3, F = 1e-4, nu = 1e-6;
@@ -72,10 +66,7 @@ inline CaseConfig poiseuille2D(int layersAcross, const std::string& wallTreatmen
   return c;
 }
 
-/// 2-D Taylor–Green vortex in the periodic unit square, u = U sin(2πx/L) cos(2πy/L),
-/// v = −U cos(2πx/L) sin(2πy/L), with ν = U L / Re. Pressure starts at its analytic field
-/// p = ρU²/4 [cos(4πx/L) + cos(4πy/L)] through the EOS.
-inline CaseConfig taylorGreen2D(int particlesAcross, Real reynolds) {
+CaseConfig taylorGreen2D(int particlesAcross, Real reynolds) {
   CaseConfig c;
   c.name = "taylor-green-2d";
   const Real L = 1.0, U = 1.0;
@@ -97,13 +88,7 @@ inline CaseConfig taylorGreen2D(int particlesAcross, Real reynolds) {
   return c;
 }
 
-}  // namespace sph::testing
-
-namespace sph::testing {
-
-/// A small 2-D dam break: a water column against the left wall of a closed tank. Exercises
-/// every term: walls, gravity, viscosity, density diffusion.
-inline CaseConfig damBreak2D(const std::string& wallTreatment = "adami-2012", Real dx = 0.02) {
+CaseConfig damBreak2D(const std::string& wallTreatment, Real dx) {
   CaseConfig c;
   c.name = "dam-break-2d";
   c.numerics.dimension = Dimension::Two;
@@ -128,4 +113,18 @@ inline CaseConfig damBreak2D(const std::string& wallTreatment = "adami-2012", Re
   return c;
 }
 
-}  // namespace sph::testing
+InitialState taylorGreenInitialState(const CaseConfig& config) {
+  const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
+  const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};
+  InitialState init{scenario::buildParticles(config.geometry, lattice, eos, config.gravity)};
+  const Real U = 1.0, L = 1.0, rho0 = config.fluid.density;
+  for (std::size_t i = 0; i < init.particles.fluidCount(); ++i) {
+    const Vec3& x = init.particles.x()[i];
+    const Real kx = 2 * kPi * x.x() / L, ky = 2 * kPi * x.y() / L;
+    init.particles.v()[i] = Vec3(U * std::sin(kx) * std::cos(ky), -U * std::cos(kx) * std::sin(ky), 0);
+    init.particles.rho()[i] = eos.density(rho0 * U * U / 4 * (std::cos(2 * kx) + std::cos(2 * ky)));
+  }
+  return init;
+}
+
+}  // namespace sph::cases

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Canonical validation cases as complete CaseConfigs: the hydrostatic tank, Poiseuille
+/// flow, the Taylor–Green vortex and a dam break. The tests, the benchmarks and the
+/// validation report all build their runs from here, so they run the same case.
+#include <string>
+
+#include "sph/simulation/case_config.hpp"
+#include "sph/simulation/simulation.hpp"
+
+namespace sph::cases {
+
+/// 2-D tank of width W and water depth H at hydrostatic rest (validation.md §2).
+CaseConfig hydrostaticTank2D(const std::string& wallTreatment, Real depth, int layersOverDepth);
+
+/// 2-D Poiseuille flow of Morris, Fox & Zhu (1997): channel of width L between no-slip walls
+/// at y = 0 and y = L, periodic in x, driven by a body force F along x. ν = 1e-6 m²/s,
+/// L = 1e-3 m, F = 1e-4 m/s² gives u_max = F L²/(8ν) = 1.25e-5 m/s (Re = 1.25e-2).
+CaseConfig poiseuille2D(int layersAcross, const std::string& wallTreatment = "adami-2012");
+
+/// 2-D Taylor–Green vortex in the periodic unit square, u = U sin(2πx/L) cos(2πy/L),
+/// v = −U cos(2πx/L) sin(2πy/L), with ν = U L / Re. Pressure starts at its analytic field
+/// p = ρU²/4 [cos(4πx/L) + cos(4πy/L)] through the EOS.
+CaseConfig taylorGreen2D(int particlesAcross, Real reynolds);
+
+/// A small 2-D dam break: a water column against the left wall of a closed tank. Exercises
+/// every term: walls, gravity, viscosity, density diffusion.
+CaseConfig damBreak2D(const std::string& wallTreatment = "adami-2012", Real dx = 0.02);
+
+/// The Taylor–Green initial state for a taylorGreen2D() case: u = U sin(2πx/L) cos(2πy/L),
+/// v = −U cos(2πx/L) sin(2πy/L) with U = 1 m/s, L = 1 m, and the density of the analytic
+/// pressure p = ρU²/4 [cos(4πx/L) + cos(4πy/L)] through the Tait EOS.
+InitialState taylorGreenInitialState(const CaseConfig& config);
+
+}  // namespace sph::cases

@@ -1,0 +1,42 @@
+#pragma once
+/// @file The measurements behind the core validation checks (validation.md §2), shared by
+/// the tests and the validation report so both compute the same number the same way.
+#include <vector>
+
+#include "sph/simulation/simulation.hpp"
+
+namespace sph::checks {
+
+/// Start-up Poiseuille flow between plates at y = 0 and y = L under a body force F along x,
+/// Morris, Fox & Zhu (1997) @cite Morris1997 eq. 21 (series, 200 terms) [m/s].
+Real poiseuilleVelocity(Real y, Real t, Real F, Real nu, Real L);
+
+/// Relative L2 error of the fluid velocity of a cases::poiseuille2D() run against
+/// poiseuilleVelocity() at the run's current time [-].
+Real poiseuilleProfileError(const Simulation& sim);
+
+/// Hydrostatic tank measures after a settling time.
+struct HydrostaticCheck {
+  Real maxPressureError = 0.0;  ///< max over bands one Δx thick of |p̄ − ρ0 g (H − y)| / (ρ0 g H) [-]
+  Real maxExcursion = 0.0;      ///< max |x − x_ref| / Δx over the fluid particles [-]
+  Real centreDrift = 0.0;       ///< |x̄ − x̄_ref| / Δx of the fluid's centre of mass [-]
+};
+
+/// Measures a cases::hydrostaticTank2D() run of water depth `depth` [m] against the
+/// hydrostatic pressure, with displacements taken from the fluid positions `reference`.
+/// The free-surface band is left out (its particles sit at p ≈ 0 by construction).
+HydrostaticCheck hydrostaticCheck(const Simulation& sim, const std::vector<Vec3>& reference, Real depth);
+
+/// Kinetic-energy decay of a Taylor–Green run.
+struct DecayFit {
+  Real rate = 0.0;      ///< fitted −d ln E/dt over the samples [1/s]
+  Real expected = 0.0;  ///< 16 π² ν / L² [1/s]
+  Real relativeError() const { return rate / expected - 1.0; }
+};
+
+/// Runs cases::taylorGreen2D(particlesAcross, reynolds) to tEnd [s] and fits the slope of
+/// ln E(t) by least squares over `samples` equally spaced times.
+DecayFit taylorGreenDecay(int particlesAcross, Real reynolds, Real tEnd, int samples = 20,
+                          const std::string& particleShifting = "sun-2017");
+
+}  // namespace sph::checks

@@ -1,0 +1,86 @@
+#include "sph/simulation/validation_checks.hpp"
+
+#include <cmath>
+
+#include "sph/simulation/standard_cases.hpp"
+
+namespace sph::checks {
+
+Real poiseuilleVelocity(Real y, Real t, Real F, Real nu, Real L) {
+  Real u = F / (2 * nu) * y * (L - y);
+  for (int n = 0; n < 200; ++n) {
+    const Real k = (2 * n + 1) * kPi;
+    u -= 4 * F * L * L / (nu * k * k * k) * std::sin(k * y / L) * std::exp(-k * k * nu * t / (L * L));
+  }
+  return u;
+}
+
+Real poiseuilleProfileError(const Simulation& sim) {
+  const CaseConfig& config = sim.config();
+  const Real F = config.gravity.x(), nu = config.fluid.viscosity / config.fluid.density;
+  // The channel is the fluid block's height (cases::poiseuille2D).
+  const Real L = config.geometry.fluid.front().max.y() - config.geometry.fluid.front().min.y();
+  const auto& ps = sim.particles();
+  Real err2 = 0.0, ref2 = 0.0;
+  for (std::size_t i = 0; i < ps.fluidCount(); ++i) {
+    const Real exact = poiseuilleVelocity(ps.x()[i].y(), sim.time(), F, nu, L);
+    err2 += (ps.v()[i].x() - exact) * (ps.v()[i].x() - exact) + ps.v()[i].y() * ps.v()[i].y();
+    ref2 += exact * exact;
+  }
+  return std::sqrt(err2 / ref2);
+}
+
+HydrostaticCheck hydrostaticCheck(const Simulation& sim, const std::vector<Vec3>& reference, Real depth) {
+  const CaseConfig& config = sim.config();
+  const auto& ps = sim.particles();
+  const std::size_t n = ps.fluidCount();
+  const Real dx = config.numerics.spacing;
+  const Real g = config.gravity.norm();
+  const Real rhoGH = config.fluid.density * g * depth;
+  const int layers = static_cast<int>(std::lround(depth / dx));
+  std::vector<Real> sumP(static_cast<std::size_t>(layers), 0.0), count(static_cast<std::size_t>(layers), 0.0);
+  HydrostaticCheck r;
+  Vec3 c0 = Vec3::Zero(), c1 = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    c0 += reference[i] / static_cast<Real>(n);
+    c1 += ps.x()[i] / static_cast<Real>(n);
+    r.maxExcursion = std::max(r.maxExcursion, (ps.x()[i] - reference[i]).norm() / dx);
+    const int band = static_cast<int>(std::floor(ps.x()[i].y() / dx));
+    if (band < 0 || band >= layers) continue;
+    sumP[static_cast<std::size_t>(band)] += ps.p()[i];
+    count[static_cast<std::size_t>(band)] += 1.0;
+  }
+  r.centreDrift = (c1 - c0).norm() / dx;
+  for (int b = 0; b < layers - 1; ++b) {
+    if (count[static_cast<std::size_t>(b)] == 0.0) continue;
+    const Real expected = config.fluid.density * g * (depth - (b + 0.5) * dx);
+    const Real mean = sumP[static_cast<std::size_t>(b)] / count[static_cast<std::size_t>(b)];
+    r.maxPressureError = std::max(r.maxPressureError, std::abs(mean - expected) / rhoGH);
+  }
+  return r;
+}
+
+DecayFit taylorGreenDecay(int particlesAcross, Real reynolds, Real tEnd, int samples,
+                          const std::string& particleShifting) {
+  CaseConfig config = cases::taylorGreen2D(particlesAcross, reynolds);
+  config.numerics.particleShifting = particleShifting;
+  Simulation sim(config, cases::taylorGreenInitialState(config));
+  const Real e0 = sim.stats().kineticEnergy;
+  Real sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int k = 1; k <= samples; ++k) {
+    const Real t = tEnd * k / samples;
+    sim.advanceTo(t);
+    const Real y = std::log(sim.stats().kineticEnergy / e0);
+    sx += t;
+    sy += y;
+    sxx += t * t;
+    sxy += t * y;
+  }
+  DecayFit fit;
+  fit.rate = -(samples * sxy - sx * sy) / (samples * sxx - sx * sx);
+  const Real L = config.geometry.domain.max.x() - config.geometry.domain.min.x();
+  fit.expected = 16 * kPi * kPi * config.fluid.viscosity / config.fluid.density / (L * L);
+  return fit;
+}
+
+}  // namespace sph::checks
