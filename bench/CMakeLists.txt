@@ -1,1 +1,4 @@
 add_subdirectory(throughput)
+add_executable(sph_core_report validation/core_report.cpp)
+target_link_libraries(sph_core_report PRIVATE sph::sph sph_warnings)
+set_target_properties(sph_core_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/validation)

@@ -12,3 +12,4 @@ function(sph_add_test name)
 endfunction()
 
 add_subdirectory(libsph)
+add_subdirectory(cli)

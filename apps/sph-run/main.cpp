@@ -108,7 +108,9 @@ void printHeader() {
 
 void printLine(const sph::Simulation& sim) {
   const auto s = sim.stats();
-  std::printf("%12.6g %9ld %11.4e %10zu %11.4e %11.4e %12.5e\n", sim.time(), sim.stepCount(), sim.lastDt(),
+  // Δt is the stable step at this state (the step that landed on the output time may have
+  // been shortened).
+  std::printf("%12.6g %9ld %11.4e %10zu %11.4e %11.4e %12.5e\n", sim.time(), sim.stepCount(), sim.timeStepLimits().dt(),
               sim.particles().size(), s.maxSpeed, s.maxDensityError, s.kineticEnergy);
   std::fflush(stdout);
 }

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -78,11 +79,22 @@ class SphRunTest : public ::testing::Test {
   /// Runs `sph-run args...` with the test folder as working directory.
   Result sphRun(const std::vector<std::string>& args) {
     ++m_calls;
-    const fs::path out = m_dir / ("call" + std::to_string(m_calls) + ".stdout");
-    const fs::path err = m_dir / ("call" + std::to_string(m_calls) + ".stderr");
-    std::string cmd = "cd " + shellQuote(m_dir.string()) + " && exec " + shellQuote(SPH_RUN_EXE);
-    for (const auto& a : args) cmd += " " + shellQuote(a);
-    cmd += " >" + shellQuote(out.string()) + " 2>" + shellQuote(err.string());
+    const std::string call = "call" + std::to_string(m_calls);
+    const fs::path out = m_dir / (call + ".stdout");
+    const fs::path err = m_dir / (call + ".stderr");
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+    std::string cmd = "cd ";
+    cmd += shellQuote(m_dir.string());
+    cmd += " && exec ";
+    cmd += shellQuote(SPH_RUN_EXE);
+    for (const auto& a : args) {
+      cmd += ' ';
+      cmd += shellQuote(a);
+    }
+    cmd += " >";
+    cmd += shellQuote(out.string());
+    cmd += " 2>";
+    cmd += shellQuote(err.string());
     const int status = std::system(cmd.c_str());
     Result r;
     if (status != -1 && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
@@ -239,6 +251,9 @@ struct BadInput {
   std::string reason;   ///< words the message must contain
 };
 
+/// Names the parameter in test listings (gtest otherwise prints the raw bytes).
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.label; }
+
 class SphRunBadInput : public SphRunTest, public ::testing::WithParamInterface<BadInput> {};
 
 TEST_P(SphRunBadInput, ExitsWith2NamesTheJsonPointerAndWritesNothing) {
@@ -265,15 +280,15 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SphRunBadInput,
     ::testing::Values(
         BadInput{"NegativeSpacing", "\"spacing\": 0.0075", "\"spacing\": -0.0075", "/numerics/spacing", "must be > 0"},
-        BadInput{"OverflowingNumber", "\"spacing\": 0.0075", "\"spacing\": 1e400", "/numerics/spacing", "finite"},
-        BadInput{"MissingRequiredField", "\"sound_speed\": 12.0, ", "", "/fluid/sound_speed", "required"},
-        BadInput{"NumberGivenAsString", "\"end_time\": 0.08", "\"end_time\": \"0.08\"", "/run/end_time", "string"},
+        BadInput{"OverflowingNumber", "\"spacing\": 0.0075", "\"spacing\": 1e400", "/numerics/spacing", "must be a finite number"},
+        BadInput{"MissingRequiredField", "\"sound_speed\": 12.0, ", "", "/fluid/sound_speed", "required field missing"},
+        BadInput{"NumberGivenAsString", "\"end_time\": 0.08", "\"end_time\": \"0.08\"", "/run/end_time", "got string"},
         BadInput{"BooleanGivenAsNumber", "\"hydrostatic\": true", "\"hydrostatic\": 1", "/fluid_blocks/0/hydrostatic",
-                 "got"},
+                 "must be true or false"},
         BadInput{"UnknownKey", "\"checkpoint_interval\"", "\"checkpoint_intervall\"", "/run/checkpoint_intervall",
-                 "unknown key"},
+                 "unknown key; allowed"},
         BadInput{"InvalidJson", "\"dimension\": 2,", "\"dimension\": 2,,", "", "invalid JSON"}),
-    [](const auto& info) { return info.param.label; });
+    [](const auto& paramInfo) { return paramInfo.param.label; });
 
 // ---------------------------------------------------------------------------------------
 // c. A diverging run exits 3, says where it broke, and keeps what it wrote before.

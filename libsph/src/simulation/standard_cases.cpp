@@ -30,8 +30,9 @@ CaseConfig hydrostaticTank2D(const std::string& wallTreatment, Real depth, int l
   tank.max = Vec3(width, 1.5 * depth, 0);
   tank.faces = {true, true, true, false, false, false};
   c.geometry.walls.push_back(tank);
-  c.geometry.domain.min = Vec3(-0.2 * depth, -0.2 * depth, 0);
-  c.geometry.domain.max = Vec3(1.2 * width, 1.6 * depth, 0);
+  const Real margin = 0.1 * depth + 4 * wallThickness(c);
+  c.geometry.domain.min = Vec3(-margin, -margin, 0);
+  c.geometry.domain.max = Vec3(width + margin, 1.5 * depth + margin, 0);
   c.run.endTime = 1.0;
   return c;
 }

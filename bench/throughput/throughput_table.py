@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Writes the throughput table of docs/performance.md (between the THROUGHPUT markers) from a
+Google Benchmark JSON file produced by sph_throughput_bench."""
+import json
+import pathlib
+import re
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DOC = ROOT / "docs/performance.md"
+
+
+def main(path):
+    data = json.load(open(path))
+    ctx = data["context"]
+    rows = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    lines = [f"Machine: {ctx.get('host_name', '?')}, {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
+             f"build {ctx.get('library_build_type', '?')}, date {ctx['date']}.", "",
+             "| fluid particles | wall particles | threads | ms / step | fluid particle-steps/s | per core | "
+             "candidates / particle | list rebuilds / step |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    per_core_1t = {}
+    for b in rows:
+        fluid = int(b["fluid"])
+        threads = int(b["threads"])
+        ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+        if threads == 1:
+            per_core_1t[fluid] = b["per_core"]
+        lines.append(f"| {fluid:,} | {int(b['walls']):,} | {threads} | {ms:.1f} | {b['fluid_particle_steps_per_s']:.3g} | "
+                     f"{b['per_core']:.3g} | {b['candidates_per_particle']:.1f} | {b['rebuilds_per_step']:.2f} |")
+    if per_core_1t:
+        lo, hi = min(per_core_1t.values()), max(per_core_1t.values())
+        lines += ["", f"Cost per fluid particle-step at 1 thread varies by {100 * (hi / lo - 1):.0f} % "
+                      f"between {min(per_core_1t):,} and {max(per_core_1t):,} fluid particles (target: within 25 %)."]
+    doc = DOC.read_text()
+    doc = re.sub(r"<!-- THROUGHPUT -->.*<!-- /THROUGHPUT -->",
+                 "<!-- THROUGHPUT -->\n" + "\n".join(lines) + "\n<!-- /THROUGHPUT -->", doc, flags=re.S)
+    DOC.write_text(doc)
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
