@@ -81,7 +81,7 @@ BENCHMARK(BM_WaterCubeStep)
     ->ArgNames({"n", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinTime(3.0);
+    ->MinTime(2.0);
 
 }  // namespace
 

@@ -13,25 +13,36 @@ DOC = ROOT / "docs/performance.md"
 def main(path):
     data = json.load(open(path))
     ctx = data["context"]
-    rows = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    # Median of the repetitions when there are several (the machine is a shared VM), else
+    # the single run.
+    rows = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+    if not rows:
+        rows = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    reps = rows[0].get("repetitions", 1) if rows else 0
     lines = [f"Machine: {ctx.get('host_name', '?')}, {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
-             f"build {ctx.get('library_build_type', '?')}, date {ctx['date']}.", "",
+             f"solver built Release, date {ctx['date']}; each row is the median of {reps} repetitions.", "",
              "| fluid particles | wall particles | threads | ms / step | fluid particle-steps/s | per core | "
-             "candidates / particle | list rebuilds / step |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "all particle-steps/s per core | candidates / particle | list rebuilds / step |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     per_core_1t = {}
+    all_1t = {}
     for b in rows:
         fluid = int(b["fluid"])
         threads = int(b["threads"])
         ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+        everything = (fluid + int(b["walls"])) / (ms / 1000) / threads
         if threads == 1:
             per_core_1t[fluid] = b["per_core"]
+            all_1t[fluid] = everything
         lines.append(f"| {fluid:,} | {int(b['walls']):,} | {threads} | {ms:.1f} | {b['fluid_particle_steps_per_s']:.3g} | "
-                     f"{b['per_core']:.3g} | {b['candidates_per_particle']:.1f} | {b['rebuilds_per_step']:.2f} |")
+                     f"{b['per_core']:.3g} | {everything:.3g} | {b['candidates_per_particle']:.1f} | "
+                     f"{b['rebuilds_per_step']:.2f} |")
     if per_core_1t:
         lo, hi = min(per_core_1t.values()), max(per_core_1t.values())
-        lines += ["", f"Cost per fluid particle-step at 1 thread varies by {100 * (hi / lo - 1):.0f} % "
-                      f"between {min(per_core_1t):,} and {max(per_core_1t):,} fluid particles (target: within 25 %)."]
+        alo, ahi = min(all_1t.values()), max(all_1t.values())
+        lines += ["", f"At 1 thread the throughput per fluid particle varies by {100 * (hi / lo - 1):.0f} % and per "
+                      f"particle (fluid + wall) by {100 * (ahi / alo - 1):.0f} % between {min(per_core_1t):,} and "
+                      f"{max(per_core_1t):,} fluid particles (target: cost flat within 25 %)."]
     doc = DOC.read_text()
     doc = re.sub(r"<!-- THROUGHPUT -->.*<!-- /THROUGHPUT -->",
                  "<!-- THROUGHPUT -->\n" + "\n".join(lines) + "\n<!-- /THROUGHPUT -->", doc, flags=re.S)

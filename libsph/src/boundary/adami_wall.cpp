@@ -18,8 +18,7 @@ void AdamiWall::update(const physics::PairContext& ctx, ParticleSet& particles,
         parallelFor(fluid, particles.size(), [&](std::size_t w) {
           Real sumW = 0.0, sumPW = 0.0;
           Vec3 sumRhoRW = Vec3::Zero(), sumVW = Vec3::Zero();
-          forEachNeighbour(w, x, ctx.neighbours, ctx.domain, support, [&](std::size_t f, const Vec3& xwf, Real r) {
-            if (f >= fluid) return;
+          forEachNeighbourBelow(w, fluid, x, ctx.neighbours, ctx.domain, support, [&](std::size_t f, const Vec3& xwf, Real r) {
             const Real wwf = W.W(r);
             sumW += wwf;
             sumPW += p[f] * wwf;

@@ -148,4 +148,36 @@ Real NeighbourSearch::meanCandidates() const {
   return n == 0 ? 0.0 : static_cast<Real>(m_list.pairCount()) / static_cast<Real>(n);
 }
 
+namespace {
+// Spreads the low 21 bits of v so that two zero bits separate each (3-D Morton interleave).
+std::uint64_t spreadBits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+}  // namespace
+
+std::vector<std::size_t> mortonOrder(std::span<const Vec3> x, const Vec3& lo, Real cellSize, std::size_t split) {
+  const std::size_t n = x.size();
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t c[3];
+    for (int k = 0; k < 3; ++k) {
+      const Real cell = std::floor((x[i][k] - lo[k]) / cellSize);
+      c[k] = static_cast<std::uint64_t>(std::clamp(cell, 0.0, 2097151.0));
+    }
+    code[i] = spreadBits(c[0]) | spreadBits(c[1]) << 1 | spreadBits(c[2]) << 2;
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  auto byCode = [&](std::size_t a, std::size_t b) { return code[a] < code[b]; };
+  std::stable_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(split), byCode);
+  std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(split), order.end(), byCode);
+  return order;
+}
+
 }  // namespace sph

@@ -69,4 +69,35 @@ void ParticleSet::assign(std::vector<Vec3> x, std::vector<Vec3> v, std::vector<V
   m_fluidCount = fluid;
 }
 
+namespace {
+template <class T>
+void applyOrder(std::vector<T>& field, const std::vector<std::size_t>& order) {
+  std::vector<T> out;
+  out.reserve(field.size());
+  for (std::size_t k : order) out.push_back(field[k]);
+  field.swap(out);
+}
+}  // namespace
+
+void ParticleSet::permute(const std::vector<std::size_t>& order) {
+  const std::size_t n = size();
+  if (order.size() != n) throw Error("ParticleSet::permute: order has the wrong length");
+  std::vector<char> seen(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    if (i >= n || seen[i]) throw Error("ParticleSet::permute: order is not a permutation");
+    seen[i] = 1;
+    if ((k < m_fluidCount) != (i < m_fluidCount)) throw Error("ParticleSet::permute: fluid particles must stay first");
+  }
+  applyOrder(m_x, order);
+  applyOrder(m_v, order);
+  applyOrder(m_a, order);
+  applyOrder(m_rho, order);
+  applyOrder(m_drho, order);
+  applyOrder(m_p, order);
+  applyOrder(m_m, order);
+  applyOrder(m_kind, order);
+  applyOrder(m_id, order);
+}
+
 }  // namespace sph

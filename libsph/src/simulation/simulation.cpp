@@ -70,6 +70,10 @@ Simulation::Simulation(CaseConfig config)
       m_domain(domainOf(m_config)),
       m_particles(buildFromGeometry(m_config, m_eos)),
       m_search(m_domain, kernel::supportRadius(m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)) {
+  // Lay the particles out along a Morton curve once, so neighbours sit close in memory.
+  // Only here: a restarted run keeps the order it was saved in, so it stays bit-identical.
+  m_particles.permute(mortonOrder(m_particles.x(), m_domain.lo(), kernel::supportRadius(m_kernel),
+                                  m_particles.fluidCount()));
   initialise(false);
 }
 

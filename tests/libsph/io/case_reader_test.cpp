@@ -183,8 +183,9 @@ TEST(CaseReader, CaseToJsonFillsInEveryDefault) {
                           "fluid_blocks", "walls", "run", "output"}) {
     EXPECT_TRUE(resolved.contains(key)) << key;
   }
-  EXPECT_EQ(resolved["numerics"]["kernel"], sph::NumericsConfig{}.kernel);
-  EXPECT_EQ(resolved["numerics"]["density_diffusion"]["delta"], sph::DensityDiffusionConfig{}.delta);
+  const sph::NumericsConfig defaults;  // a named object: GCC 12 warns on the temporary's members
+  EXPECT_EQ(resolved["numerics"]["kernel"], defaults.kernel);
+  EXPECT_EQ(resolved["numerics"]["density_diffusion"]["delta"], defaults.densityDiffusion.delta);
   EXPECT_EQ(resolved["fluid_blocks"][0]["velocity"], json::array({0.0, 0.0, 0.0}));
 }
 

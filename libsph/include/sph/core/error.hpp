@@ -12,11 +12,12 @@ class Error : public std::runtime_error {
 };
 
 /// Bad user input. `path()` is the JSON pointer of the offending field (e.g.
-/// "/fluid/viscosity"), `what()` reads "<path>: <reason>".
+/// "/fluid/viscosity"), `what()` reads "<path>: <reason>" (just "<reason>" when the error
+/// concerns the whole document and the path is empty).
 class ConfigError : public Error {
  public:
   ConfigError(std::string path, const std::string& reason)
-      : Error(path + ": " + reason), m_path(std::move(path)) {}
+      : Error(path.empty() ? reason : path + ": " + reason), m_path(std::move(path)) {}
   const std::string& path() const { return m_path; }
 
  private:

@@ -73,4 +73,10 @@ class NeighbourSearch {
   long m_rebuilds = 0;
 };
 
+/// A permutation that sorts particles along a Morton (Z-order) curve of cells of size
+/// `cellSize` [m] from `lo`, separately within [0, split) and [split, n), so that particles
+/// close in space are close in memory (fewer cache misses in the pair loops). Within a cell
+/// the original order is kept.
+std::vector<std::size_t> mortonOrder(std::span<const Vec3> x, const Vec3& lo, Real cellSize, std::size_t split);
+
 }  // namespace sph

@@ -33,4 +33,21 @@ inline void forEachNeighbour(std::size_t i, const std::vector<Vec3>& x, const Ne
   }
 }
 
+/// As forEachNeighbour, but only over neighbours j < `limit`. Lists are sorted by index and
+/// fluid particles come first, so `limit = fluidCount()` visits the fluid neighbours alone
+/// and stops at the first wall particle.
+template <class Pair>
+inline void forEachNeighbourBelow(std::size_t i, std::size_t limit, const std::vector<Vec3>& x,
+                                  const NeighbourList& list, const Domain& domain, Real cutoff, Pair&& pair) {
+  const Real cutoff2 = cutoff * cutoff;
+  const Vec3 xi = x[i];
+  for (const std::uint32_t j : list.of(i)) {
+    if (j >= limit) break;
+    const Vec3 xij = domain.separation(xi, x[j]);
+    const Real r2 = xij.squaredNorm();
+    if (r2 >= cutoff2 || r2 == 0.0) continue;
+    pair(static_cast<std::size_t>(j), xij, std::sqrt(r2));
+  }
+}
+
 }  // namespace sph

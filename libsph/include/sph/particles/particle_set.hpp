@@ -69,6 +69,11 @@ class ParticleSet {
               std::vector<Real> p, std::vector<Real> m, std::vector<ParticleKind> kind,
               std::vector<std::int64_t> id);
 
+  /// Reorders every field: particle `order[k]` becomes particle k. `order` must be a
+  /// permutation that keeps fluid particles first; throws sph::Error otherwise. Ids travel
+  /// with their particles.
+  void permute(const std::vector<std::size_t>& order);
+
  private:
   std::vector<Vec3> m_x, m_v, m_a;
   std::vector<Real> m_rho, m_drho, m_p, m_m;
