@@ -67,3 +67,23 @@ TEST(ParticleSet, KeepsFluidBeforeWallsAndStableIds) {
 
 }  // namespace
 }  // namespace sph
+
+namespace sph {
+namespace {
+
+TEST(ParticleSet, PermuteMovesEveryFieldAndKeepsIds) {
+  ParticleSet ps;
+  for (int i = 0; i < 3; ++i) ps.addFluid(Vec3(i, 0, 0), Vec3(0, i, 0), 1.0 + i, 1000.0 + i);
+  ps.addWall(Vec3(9, 0, 0), 5.0, 1000.0);
+  ps.permute({2, 0, 1, 3});
+  EXPECT_EQ(ps.x()[0].x(), 2.0);
+  EXPECT_EQ(ps.v()[0].y(), 2.0);
+  EXPECT_EQ(ps.m()[0], 3.0);
+  EXPECT_EQ(ps.rho()[1], 1000.0);
+  EXPECT_EQ(ps.id()[0], 2);
+  EXPECT_THROW(ps.permute({3, 0, 1, 2}), Error);  // a wall may not move into the fluid range
+  EXPECT_THROW(ps.permute({0, 0, 1, 3}), Error);  // not a permutation
+}
+
+}  // namespace
+}  // namespace sph

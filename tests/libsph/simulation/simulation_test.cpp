@@ -93,13 +93,14 @@ TEST(Divergence, ANonFiniteVelocityIsReportedWithItsParticle) {
   Simulation healthy(config);
   InitialState state = snapshotOf(healthy);
   state.particles.v()[17] = Vec3(std::nan(""), 0, 0);
+  const auto id = state.particles.id()[17];  // ids travel with particles when they are reordered
   Simulation sick(config, std::move(state));
   try {
     sick.step();
     FAIL() << "expected a NumericalError";
   } catch (const NumericalError& e) {
     EXPECT_EQ(e.step(), 1);
-    EXPECT_EQ(e.particle(), 17);
+    EXPECT_EQ(e.particle(), id);
   }
 }
 
@@ -108,13 +109,14 @@ TEST(Divergence, ACollapsingTimeStepIsReported) {
   Simulation healthy(config);
   InitialState state = snapshotOf(healthy);
   state.particles.a()[5] = Vec3(0, -1e18, 0);  // an absurd force: Δt would fall by 1e-7
+  const auto id = state.particles.id()[5];
   Simulation sick(config, std::move(state));
   try {
     sick.step();
     FAIL() << "expected a NumericalError";
   } catch (const NumericalError& e) {
     EXPECT_EQ(e.quantity(), "time step");
-    EXPECT_EQ(e.particle(), 5);
+    EXPECT_EQ(e.particle(), id);
   }
 }
 
