@@ -8,6 +8,6 @@ cmake --preset release > /dev/null
 cmake --build --preset release --target sph_throughput_bench -j"$(nproc)"
 mkdir -p docs/data
 ./build/release/bench/throughput/sph_throughput_bench --benchmark_format=json \
-  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_repetitions=5 \
   --benchmark_out=docs/data/throughput.json --benchmark_out_format=json > /dev/null
 /usr/bin/python3 bench/throughput/throughput_table.py docs/data/throughput.json

@@ -13,14 +13,22 @@ DOC = ROOT / "docs/performance.md"
 def main(path):
     data = json.load(open(path))
     ctx = data["context"]
-    # Median of the repetitions when there are several (the machine is a shared VM), else
-    # the single run.
-    rows = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
-    if not rows:
-        rows = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
-    reps = rows[0].get("repetitions", 1) if rows else 0
+    # The fastest of the repetitions (this machine is a shared VM whose timings swing by up to
+    # 2x between runs; the fastest run is the least disturbed estimate of the code's cost),
+    # with the median beside it.
+    runs = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type", "iteration") == "iteration":
+            runs.setdefault(b["run_name"], []).append(b)
+    rows, medians = [], {}
+    for name, reps_ in runs.items():
+        reps_.sort(key=lambda b: b["real_time"])
+        rows.append(reps_[0])
+        medians[name] = reps_[len(reps_) // 2]["real_time"]
+    reps = max((len(r) for r in runs.values()), default=0)
     lines = [f"Machine: {ctx.get('host_name', '?')}, {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
-             f"solver built Release, date {ctx['date']}; each row is the median of {reps} repetitions.", "",
+             f"solver built Release, date {ctx['date']}; each row is the fastest of {reps} repetitions "
+             f"(median in brackets).", "",
              "| fluid particles | wall particles | threads | ms / step | fluid particle-steps/s | per core | "
              "all particle-steps/s per core | candidates / particle | list rebuilds / step |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
@@ -34,7 +42,8 @@ def main(path):
         if threads == 1:
             per_core_1t[fluid] = b["per_core"]
             all_1t[fluid] = everything
-        lines.append(f"| {fluid:,} | {int(b['walls']):,} | {threads} | {ms:.1f} | {b['fluid_particle_steps_per_s']:.3g} | "
+        lines.append(f"| {fluid:,} | {int(b['walls']):,} | {threads} | {ms:.1f} ({medians[b['run_name']]:.1f}) | "
+                     f"{b['fluid_particle_steps_per_s']:.3g} | "
                      f"{b['per_core']:.3g} | {everything:.3g} | {b['candidates_per_particle']:.1f} | "
                      f"{b['rebuilds_per_step']:.2f} |")
     if per_core_1t:
