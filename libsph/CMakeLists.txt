@@ -12,6 +12,7 @@ add_library(sph
   src/physics/gravity.cpp
   src/physics/density_diffusion.cpp
   src/physics/particle_shifting.cpp
+  src/physics/surface_tension.cpp
   src/boundary/wall_treatment.cpp
   src/boundary/dynamic_boundary.cpp
   src/boundary/adami_wall.cpp

@@ -5,7 +5,8 @@ sph_add_test(physics_test LABELS physics SOURCES
   physics/conservation_test.cpp
   physics/hydrostatic_test.cpp
   physics/poiseuille_test.cpp
-  physics/taylor_green_test.cpp)
+  physics/taylor_green_test.cpp
+  physics/surface_tension_test.cpp)
 sph_add_test(simulation_test LABELS integration SOURCES simulation/simulation_test.cpp)
 
 add_subdirectory(io)

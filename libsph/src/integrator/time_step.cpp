@@ -5,12 +5,13 @@
 
 namespace sph::integrator {
 
-Real TimeStepLimits::dt() const { return std::min({acoustic, viscous, force}); }
+Real TimeStepLimits::dt() const { return std::min({acoustic, viscous, force, capillary}); }
 
 const char* TimeStepLimits::binding() const {
   const Real d = dt();
   if (d == acoustic) return "acoustic";
   if (d == viscous) return "viscous";
+  if (d == capillary) return "capillary";
   return "force";
 }
 
@@ -28,6 +29,9 @@ TimeStepLimits timeStepLimits(const ParticleSet& particles, const TimeStepParame
   limits.acoustic = params.cfl * params.h / (params.c0 + std::sqrt(vmax2));
   if (params.mu > 0.0) limits.viscous = 0.125 * params.h * params.h * params.rho0 / params.mu;
   if (amax2 > 0.0) limits.force = 0.25 * std::sqrt(params.h / std::sqrt(amax2));
+  if (params.sigma > 0.0) {
+    limits.capillary = 0.25 * std::sqrt(params.rho0 * params.h * params.h * params.h / (2.0 * kPi * params.sigma));
+  }
   return limits;
 }
 

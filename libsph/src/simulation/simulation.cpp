@@ -11,6 +11,7 @@
 #include "sph/physics/gravity.hpp"
 #include "sph/physics/morris_viscosity.hpp"
 #include "sph/physics/pressure_gradient.hpp"
+#include "sph/physics/surface_tension.hpp"
 #include "sph/scenario/builder.hpp"
 
 namespace sph {
@@ -33,6 +34,29 @@ physics::TaitEos eosOf(const CaseConfig& c) {
     throw ConfigError("/fluid/sound_speed", "must be finite and > 0 [m/s], got " + std::to_string(c.fluid.soundSpeed));
   }
   return physics::TaitEos(c.fluid.density, c.fluid.soundSpeed, c.fluid.gamma, c.fluid.backgroundPressure);
+}
+
+// Interaction radius of the neighbour lists [m]: the kernel support, or the surface-tension
+// range when that is longer.
+Real interactionRadius(const CaseConfig& c, const kernel::Kernel& k) {
+  Real radius = kernel::supportRadius(k);
+  if (c.fluid.surfaceTension > 0.0) radius = std::max(radius, c.numerics.surfaceTension.rangeRatio * c.numerics.spacing);
+  return radius;
+}
+
+std::unique_ptr<physics::AccelerationTerm> makeSurfaceTension(const CaseConfig& c) {
+  const auto& st = c.numerics.surfaceTension;
+  if (st.model != "tartakovsky-meakin-2005") {
+    throw ConfigError("/numerics/surface_tension/model",
+                      "unknown model \"" + st.model + "\"; known: tartakovsky-meakin-2005");
+  }
+  if (!(st.rangeRatio > 0.0)) {
+    throw ConfigError("/numerics/surface_tension/range_ratio", "must be > 0, got " + std::to_string(st.rangeRatio));
+  }
+  const Real range = st.rangeRatio * c.numerics.spacing;
+  const Real s = st.strengthFactor *
+                 physics::continuumPairStrength(c.fluid.surfaceTension, c.numerics.spacing, range, c.numerics.dimension);
+  return std::make_unique<physics::TartakovskyMeakin2005Force>(s, range, st.wallRatio);
 }
 
 Domain domainOf(const CaseConfig& c) {
@@ -69,10 +93,10 @@ Simulation::Simulation(CaseConfig config)
       m_eos(eosOf(m_config)),
       m_domain(domainOf(m_config)),
       m_particles(buildFromGeometry(m_config, m_eos)),
-      m_search(m_domain, kernel::supportRadius(m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)) {
+      m_search(m_domain, interactionRadius(m_config, m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)) {
   // Lay the particles out along a Morton curve once, so neighbours sit close in memory.
   // Only here: a restarted run keeps the order it was saved in, so it stays bit-identical.
-  m_particles.permute(mortonOrder(m_particles.x(), m_domain.lo(), kernel::supportRadius(m_kernel),
+  m_particles.permute(mortonOrder(m_particles.x(), m_domain.lo(), interactionRadius(m_config, m_kernel),
                                   m_particles.fluidCount()));
   initialise(false);
 }
@@ -83,7 +107,7 @@ Simulation::Simulation(CaseConfig config, InitialState initial)
       m_eos(eosOf(m_config)),
       m_domain(domainOf(m_config)),
       m_particles(std::move(initial.particles)),
-      m_search(m_domain, kernel::supportRadius(m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)),
+      m_search(m_domain, interactionRadius(m_config, m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)),
       m_time(initial.time),
       m_step(initial.step) {
   initialise(initial.hasAcceleration);
@@ -107,6 +131,7 @@ void Simulation::initialise(bool hasAcceleration) {
   if (m_config.gravity.squaredNorm() > 0.0) {
     m_accelerationTerms.push_back(std::make_unique<physics::Gravity>(m_config.gravity));
   }
+  if (m_config.fluid.surfaceTension > 0.0) m_accelerationTerms.push_back(makeSurfaceTension(m_config));
   m_walls = boundary::makeWallTreatment(num.wallTreatment, m_eos, m_config.gravity);
   m_shifting = physics::makeParticleShifting(num.particleShifting, m_kernel, num.spacing);
 
@@ -115,6 +140,7 @@ void Simulation::initialise(bool hasAcceleration) {
   m_dtParams.rho0 = m_eos.rho0();
   m_dtParams.mu = m_config.fluid.viscosity;
   m_dtParams.cfl = num.cfl;
+  m_dtParams.sigma = m_config.fluid.surfaceTension;
 
   checkPositions();
   m_search.update(m_particles.x(), true);

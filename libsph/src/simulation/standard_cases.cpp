@@ -114,6 +114,29 @@ CaseConfig damBreak2D(const std::string& wallTreatment, Real dx) {
   return c;
 }
 
+CaseConfig staticDrop2D(int particlesAcrossRadius, Real rangeRatio) {
+  CaseConfig c;
+  c.name = "static-drop-2d";
+  const Real R = 1.0, sigma = 1.0, rho0 = 1.0;
+  const Real dx = R / particlesAcrossRadius;
+  c.numerics.dimension = Dimension::Two;
+  c.numerics.spacing = dx;
+  c.numerics.surfaceTension.rangeRatio = rangeRatio;
+  c.fluid.density = rho0;
+  c.fluid.viscosity = 0.5;
+  c.fluid.surfaceTension = sigma;
+  c.fluid.soundSpeed = std::sqrt(700.0 * sigma / (rho0 * rangeRatio * dx));
+  c.gravity = Vec3::Zero();
+  scenario::FluidBlock drop;
+  drop.shape = scenario::FluidShape::Disc;
+  drop.radius = R;
+  c.geometry.fluid.push_back(drop);
+  c.geometry.domain.min = Vec3(-2 * R, -2 * R, 0);
+  c.geometry.domain.max = Vec3(2 * R, 2 * R, 0);
+  c.run.endTime = 5.0;
+  return c;
+}
+
 InitialState taylorGreenInitialState(const CaseConfig& config) {
   const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
   const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};

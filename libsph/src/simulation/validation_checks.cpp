@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sph/physics/surface_tension.hpp"
 #include "sph/simulation/standard_cases.hpp"
 
 namespace sph::checks {
@@ -81,6 +82,45 @@ DecayFit taylorGreenDecay(int particlesAcross, Real reynolds, Real tEnd, int sam
   const Real L = config.geometry.domain.max.x() - config.geometry.domain.min.x();
   fit.expected = 16 * kPi * kPi * config.fluid.viscosity / config.fluid.density / (L * L);
   return fit;
+}
+
+Real virialPressure2D(const Simulation& sim, const Vec3& centre, Real radius) {
+  const CaseConfig& config = sim.config();
+  const auto& ps = sim.particles();
+  const auto& x = ps.x();
+  const auto& m = ps.m();
+  const auto& rho = ps.rho();
+  const auto& p = ps.p();
+  const std::size_t fluid = ps.fluidCount();
+  const auto& st = config.numerics.surfaceTension;
+  const Real range = st.rangeRatio * config.numerics.spacing;
+  const Real s = config.fluid.surfaceTension > 0.0
+                     ? st.strengthFactor * physics::continuumPairStrength(config.fluid.surfaceTension,
+                                                                          config.numerics.spacing, range,
+                                                                          config.numerics.dimension)
+                     : 0.0;
+  const Real support = kernel::supportRadius(sim.kernel());
+  const Real cutoff = std::max(support, range);
+  Real virial = 0.0;
+  std::visit(
+      [&](const auto& W) {
+        for (std::size_t a = 0; a < fluid; ++a) {
+          if ((x[a] - centre).norm() >= radius) continue;
+          for (const std::uint32_t b : sim.neighbours().list().of(a)) {
+            const Vec3 xab = sim.domain().separation(x[a], x[b]);
+            const Real r = xab.norm();
+            if (r >= cutoff || r == 0.0) continue;
+            // Pressure force on a from b: −m_a m_b (p_a/ρ_a² + p_b/ρ_b²) ∇_a W_ab.
+            const Real fp = -m[a] * m[b] * (p[a] / (rho[a] * rho[a]) + p[b] / (rho[b] * rho[b])) * W.gradFactor(r);
+            Real f = fp * r * r;  // r_ab·f_ab for the pressure part
+            if (r < range && b < fluid) f += s * std::cos(1.5 * kPi * r / range) * r;
+            virial += f;
+          }
+        }
+      },
+      sim.kernel());
+  const Real area = kPi * radius * radius;
+  return virial / (4.0 * area);
 }
 
 }  // namespace sph::checks

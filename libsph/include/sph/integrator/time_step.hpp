@@ -13,6 +13,7 @@ struct TimeStepParameters {
   Real rho0 = 0.0;         ///< reference density [kg/m³]
   Real mu = 0.0;           ///< dynamic viscosity [Pa s]
   Real cfl = 0.2;          ///< acoustic Courant number C_a [-]
+  Real sigma = 0.0;        ///< surface tension σ [N/m]; 0 = no capillary limit
 };
 
 /// Each limit [s] and the one that applies.
@@ -20,14 +21,15 @@ struct TimeStepLimits {
   Real acoustic = std::numeric_limits<Real>::infinity();  ///< C_a h/(c0 + |u|max)
   Real viscous = std::numeric_limits<Real>::infinity();   ///< 0.125 h² ρ0/μ
   Real force = std::numeric_limits<Real>::infinity();     ///< 0.25 √(h/|a|max)
+  Real capillary = std::numeric_limits<Real>::infinity(); ///< 0.25 √(ρ0 h³/(2πσ))
   Real dt() const;
-  /// Name of the binding limit ("acoustic", "viscous", "force").
+  /// Name of the binding limit ("acoustic", "viscous", "force", "capillary").
   const char* binding() const;
 };
 
 /// Δt limits of Monaghan (1992) and Morris, Fox & Zhu (1997) @cite Morris1997 from the
-/// fluid particles' current speeds and accelerations. (The capillary limit is added with
-/// surface tension.)
+/// fluid particles' current speeds and accelerations, and the capillary limit of Brackbill,
+/// Kothe & Zemach (1992) when σ > 0 (sph-method.md §7).
 TimeStepLimits timeStepLimits(const ParticleSet& particles, const TimeStepParameters& params);
 
 }  // namespace sph::integrator

@@ -16,6 +16,20 @@ struct FluidConfig {
   Real gamma = 7.0;          ///< Tait exponent γ [-]
   /// Background pressure p_b added by the EOS [Pa]; 0 for any flow with a free surface.
   Real backgroundPressure = 0.0;
+  /// Surface tension σ [N/m]; 0 = no surface-tension force.
+  Real surfaceTension = 0.0;
+};
+
+/// Surface-tension model settings (used when FluidConfig::surfaceTension > 0).
+/// Not yet part of the JSON case format: issue 3 adds the keys with the measured calibration.
+struct SurfaceTensionConfig {
+  std::string model = "tartakovsky-meakin-2005";
+  Real rangeRatio = 5.0;      ///< interaction range H / Δx [-] (sph-method.md §4a: 5 behaves)
+  /// σ_target / σ_effective of the pair force at the continuum strength [-]; multiplies the
+  /// continuum estimate of s. To be replaced by the measured calibration (issue 3).
+  Real strengthFactor = 1.0;
+  /// λ = s_lw / s_ll for every wall particle [-] (0.5 ≈ 90° by Young–Dupré, sph-method.md §5).
+  Real wallRatio = 0.5;
 };
 
 /// Density diffusion (δ-SPH) settings.
@@ -37,6 +51,7 @@ struct NumericsConfig {
   Real skinRatio = 0.15;       ///< neighbour-list skin / h [-]
   int wallLayers = 0;          ///< wall layers; 0 = enough to cover the kernel support
   DensityDiffusionConfig densityDiffusion;
+  SurfaceTensionConfig surfaceTension;
   /// Particle shifting: "none" or "sun-2017" (confined flows only: no free-surface treatment).
   std::string particleShifting = "none";
 };

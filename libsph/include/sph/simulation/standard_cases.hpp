@@ -26,6 +26,13 @@ CaseConfig taylorGreen2D(int particlesAcross, Real reynolds);
 /// every term: walls, gravity, viscosity, density diffusion.
 CaseConfig damBreak2D(const std::string& wallTreatment = "adami-2012", Real dx = 0.02);
 
+/// 2-D static drop of radius R = 1 m (ρ0 = 1 kg/m², σ = 1 N/m), R/Δx particles across the
+/// radius, free in a large box without walls or gravity, with the pairwise surface-tension
+/// force (range H = rangeRatio Δx) and c0 = √(700 σ/(ρ0 H)) (sph-method.md §4a). The
+/// viscosity μ = 0.5 Pa s (Oh = 0.5) damps the initial contraction within a few capillary
+/// times √(ρR³/σ) = 1 s. Laplace: Δp = σ/R.
+CaseConfig staticDrop2D(int particlesAcrossRadius, Real rangeRatio = 5.0);
+
 /// The Taylor–Green initial state for a taylorGreen2D() case: u = U sin(2πx/L) cos(2πy/L),
 /// v = −U cos(2πx/L) sin(2πy/L) with U = 1 m/s, L = 1 m, and the density of the analytic
 /// pressure p = ρU²/4 [cos(4πx/L) + cos(4πy/L)] through the Tait EOS.

@@ -39,4 +39,11 @@ struct DecayFit {
 DecayFit taylorGreenDecay(int particlesAcross, Real reynolds, Real tEnd, int samples = 20,
                           const std::string& particleShifting = "sun-2017");
 
+/// Mechanical (virial) pressure of the liquid inside the disc |x − centre| < radius (2-D)
+/// [Pa]: P = (1/(4A)) Σ_a Σ_b r_ab·f_ab over particles a in the disc of area A and all their
+/// neighbours b, with f_ab the pressure-gradient force and the surface-tension pair force
+/// of the run (sph-method.md §4a: the robust measure of σ, since the EOS pressure carries the
+/// cohesive bulk pressure as well). At rest the kinetic part is negligible and is left out.
+Real virialPressure2D(const Simulation& sim, const Vec3& centre, Real radius);
+
 }  // namespace sph::checks
