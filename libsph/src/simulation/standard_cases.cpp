@@ -137,6 +137,17 @@ CaseConfig staticDrop2D(int particlesAcrossRadius, Real rangeRatio) {
   return c;
 }
 
+InitialState staticDropInitialState(const CaseConfig& config) {
+  const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
+  const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};
+  InitialState init{scenario::buildParticles(config.geometry, lattice, eos, config.gravity)};
+  const Real H = config.numerics.surfaceTension.rangeRatio * config.numerics.spacing;
+  const Real R = config.geometry.fluid.front().radius;
+  const Real sigma = config.fluid.surfaceTension;
+  for (auto& rho : init.particles.rho()) rho = eos.density(6.4 * sigma / H + sigma / R);
+  return init;
+}
+
 InitialState taylorGreenInitialState(const CaseConfig& config) {
   const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
   const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};

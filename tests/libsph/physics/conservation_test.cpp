@@ -2,6 +2,7 @@
 // (pressure, viscosity, continuity) conserve linear momentum to round-off.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "sph/scenario/builder.hpp"
@@ -12,22 +13,24 @@ namespace sph {
 namespace {
 
 // A periodic box (no walls, no gravity: no external force) with a random velocity field and
-// a mean drift, so every pairwise term is active.
-Simulation randomPeriodicBox(Dimension dim, int across) {
+// a mean drift, so every pairwise term is active; σ > 0 adds the surface-tension pair force
+// (range 5 Δx) with the sound speed it needs.
+Simulation randomPeriodicBox(Dimension dim, int across, Real sigma = 0.0) {
   CaseConfig c;
   c.numerics.dimension = dim;
   c.numerics.spacing = 1.0 / across;
   c.numerics.densityDiffusion.model = "molteni-colagrossi-2009";
   c.fluid.density = 1.0;
   c.fluid.viscosity = 1e-2;
-  c.fluid.soundSpeed = 10.0;
+  c.fluid.soundSpeed = sigma > 0.0 ? std::sqrt(700.0 * sigma / (5.0 * c.numerics.spacing)) : 10.0;
+  c.fluid.surfaceTension = sigma;
   c.gravity = Vec3::Zero();
   scenario::FluidBlock box;
   box.max = Vec3(1, 1, 1);
   c.geometry.fluid.push_back(box);
   c.geometry.domain.max = Vec3(1, 1, 1);
   c.geometry.domain.periodic = {true, true, true};
-  const physics::TaitEos eos(1.0, 10.0, 7.0);
+  const physics::TaitEos eos(1.0, c.fluid.soundSpeed, 7.0);
   InitialState init{scenario::buildParticles(c.geometry, {dim, c.numerics.spacing, 0.0}, eos, c.gravity)};
   std::mt19937 rng(11);
   std::normal_distribution<Real> n(0.0, 0.3);
@@ -37,11 +40,17 @@ Simulation randomPeriodicBox(Dimension dim, int across) {
 
 class PairwiseTerms : public ::testing::TestWithParam<Dimension> {};
 
+// Σ m |u| [kg m/s]: the size against which momentum round-off is judged.
+Real momentumScale(const Simulation& sim) {
+  Real scale = 0.0;
+  for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) scale += sim.particles().m()[i] * sim.particles().v()[i].norm();
+  return scale;
+}
+
 TEST_P(PairwiseTerms, ConserveMassExactlyAndMomentumToRoundOff) {
   Simulation sim = randomPeriodicBox(GetParam(), GetParam() == Dimension::Three ? 12 : 30);
   const auto before = sim.stats();
-  Real scale = 0.0;  // Σ m |u|: the size of the momentum round-off is relative to it
-  for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) scale += sim.particles().m()[i] * sim.particles().v()[i].norm();
+  const Real scale = momentumScale(sim);
   for (int s = 0; s < 100; ++s) sim.step();
   const auto after = sim.stats();
   EXPECT_EQ(after.fluidParticles, before.fluidParticles);
@@ -53,6 +62,16 @@ TEST_P(PairwiseTerms, ConserveMassExactlyAndMomentumToRoundOff) {
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, PairwiseTerms, ::testing::Values(Dimension::Two, Dimension::Three),
                          [](const auto& paramInfo) { return paramInfo.param == Dimension::Two ? "TwoD" : "ThreeD"; });
+
+TEST(PairwiseTerms, SurfaceTensionPairForceConservesMomentumToRoundOff) {
+  Simulation sim = randomPeriodicBox(Dimension::Two, 24, 1.0);
+  // The lists reach the force range H = 5 Δx.
+  EXPECT_GE(sim.neighbours().cutoff(), sim.config().numerics.surfaceTension.rangeRatio * sim.config().numerics.spacing);
+  const auto before = sim.stats();
+  const Real scale = momentumScale(sim);
+  for (int s = 0; s < 50; ++s) sim.step();
+  EXPECT_LT((sim.stats().momentum - before.momentum).norm(), 1e-12 * scale);
+}
 
 TEST(PairwiseTerms, DensityRateSumsToZeroForEqualMasses) {
   // Σ_a dρ_a/dt · V_a is not conserved in general, but Σ_a m_a Σ_b m_b u_ab·∇W_ab vanishes by

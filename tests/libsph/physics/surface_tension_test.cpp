@@ -1,16 +1,13 @@
-// The pairwise surface-tension force of Tartakovsky & Meakin (2005): its shape, its exact
-// momentum conservation, the continuum σ ↔ s relation, the capillary Δt limit, and that the
-// neighbour lists reach its range. (The Laplace, oscillation and sessile-drop calibrations of
+// The pairwise surface-tension force of Tartakovsky & Meakin (2005): its shape, the
+// continuum σ ↔ s relation and the capillary Δt limit (its exact momentum conservation is
+// in conservation_test.cpp). (The Laplace, oscillation and sessile-drop calibrations of
 // issue 3 build on these.)
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "sph/physics/surface_tension.hpp"
-#include "sph/scenario/builder.hpp"
 #include "sph/simulation/simulation.hpp"
-#include "sph/simulation/standard_cases.hpp"
 
 namespace sph {
 namespace {
@@ -32,37 +29,6 @@ TEST(TartakovskyMeakin2005, ContinuumStrengthInvertsTheKirkwoodBuffRelation) {
   EXPECT_NEAR(0.047568 * s2 * std::pow(dx, -4) * std::pow(H, 4), sigma, 1e-15);
   const Real s3 = physics::continuumPairStrength(sigma, dx, H, Dimension::Three);
   EXPECT_NEAR(0.042357 * s3 * std::pow(dx, -6) * std::pow(H, 5), sigma, 1e-15);
-}
-
-// A periodic box of liquid with random velocities and the pair force on: no external
-// force, so total momentum must stay at its initial value to round-off.
-TEST(TartakovskyMeakin2005, ConservesMomentumToRoundOff) {
-  CaseConfig c;
-  c.numerics.dimension = Dimension::Two;
-  c.numerics.spacing = 1.0 / 24;
-  c.fluid.density = 1.0;
-  c.fluid.viscosity = 1e-2;
-  c.fluid.surfaceTension = 1.0;
-  c.fluid.soundSpeed = std::sqrt(700.0 / (5.0 / 24));
-  c.gravity = Vec3::Zero();
-  scenario::FluidBlock box;
-  box.max = Vec3(1, 1, 0);
-  c.geometry.fluid.push_back(box);
-  c.geometry.domain.max = Vec3(1, 1, 0);
-  c.geometry.domain.periodic = {true, true, false};
-  const physics::TaitEos eos(1.0, c.fluid.soundSpeed, 7.0);
-  InitialState init{scenario::buildParticles(c.geometry, {Dimension::Two, c.numerics.spacing, 0.0}, eos, c.gravity)};
-  std::mt19937 rng(5);
-  std::normal_distribution<Real> n(0.0, 0.5);
-  for (auto& v : init.particles.v()) v = Vec3(0.3 + n(rng), n(rng), 0.0);
-  Simulation sim(c, std::move(init));
-  EXPECT_GE(sim.neighbours().cutoff(), 5.0 * c.numerics.spacing);  // the lists reach H
-  const auto before = sim.stats();
-  Real scale = 0.0;
-  for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) scale += sim.particles().m()[i] * sim.particles().v()[i].norm();
-  for (int s = 0; s < 50; ++s) sim.step();
-  const auto after = sim.stats();
-  EXPECT_LT((after.momentum - before.momentum).norm(), 1e-12 * scale);
 }
 
 TEST(TimeStep, CapillaryLimitFollowsBrackbill) {

@@ -33,6 +33,11 @@ CaseConfig damBreak2D(const std::string& wallTreatment = "adami-2012", Real dx =
 /// times √(ρR³/σ) = 1 s. Laplace: Δp = σ/R.
 CaseConfig staticDrop2D(int particlesAcrossRadius, Real rangeRatio = 5.0);
 
+/// The initial state of a staticDrop2D() case with the density preset to the state the pair
+/// force compresses the bulk to, p = 6.4 σ/H + σ/R through the EOS (sph-method.md §4a), so
+/// the drop starts near equilibrium instead of contracting for many capillary times.
+InitialState staticDropInitialState(const CaseConfig& config);
+
 /// The Taylor–Green initial state for a taylorGreen2D() case: u = U sin(2πx/L) cos(2πy/L),
 /// v = −U cos(2πx/L) sin(2πy/L) with U = 1 m/s, L = 1 m, and the density of the analytic
 /// pressure p = ρU²/4 [cos(4πx/L) + cos(4πy/L)] through the Tait EOS.

@@ -1,0 +1,49 @@
+// Laplace calibration map of the Tartakovsky–Meakin pair force (issue 3): the effective
+// surface tension σ_eff = R · P_vir of a 2-D static drop, relative to the continuum estimate
+// of sph-method.md §4, for several drop resolutions R/Δx and ranges H/Δx. One CSV row per
+// run, appended as each finishes, so an interrupted run resumes where it stopped.
+//
+//   build/release/bench/validation/sph_laplace_report docs/data/laplace_2d.csv
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "sph/simulation/standard_cases.hpp"
+#include "sph/simulation/validation_checks.hpp"
+
+int main(int argc, char** argv) {
+  const std::string csv = argc > 1 ? argv[1] : "docs/data/laplace_2d.csv";
+  std::set<std::string> done;
+  {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) done.insert(line.substr(0, line.find(',', line.find(',') + 1)));
+  }
+  if (done.empty()) std::ofstream(csv) << "range_ratio,r_over_dx,sigma_eff_over_continuum,kinetic_energy,steps\n";
+  for (double range : {5.0, 4.0, 6.0}) {
+    for (int across : {10, 15, 20, 30}) {
+      std::ostringstream key;
+      key << range << "," << across;
+      if (done.count(key.str())) continue;
+      std::printf("running H/dx = %g, R/dx = %d ...\n", range, across);
+      std::fflush(stdout);
+      const sph::CaseConfig config = sph::cases::staticDrop2D(across, range);
+      sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
+      sim.advanceTo(6.0);  // six capillary times √(ρR³/σ)
+      // Average over the last capillary time to take out the residual breathing.
+      double sum = 0.0;
+      const int samples = 10;
+      for (int k = 1; k <= samples; ++k) {
+        sim.advanceTo(6.0 + 0.1 * k);
+        sum += sph::checks::virialPressure2D(sim, sph::Vec3::Zero(), 0.5);  // R = 1, σ = 1
+      }
+      std::ofstream(csv, std::ios::app) << key.str() << "," << sum / samples << "," << sim.stats().kineticEnergy << ","
+                                        << sim.stepCount() << "\n";
+      std::printf("  sigma_eff/sigma_continuum = %.4f\n", sum / samples);
+    }
+  }
+  return 0;
+}
