@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "sph/boundary/adami_wall.hpp"
 #include "sph/neighbours/pair_loop.hpp"
 
 namespace sph::boundary {
@@ -18,6 +19,11 @@ void DynamicBoundary::update(const physics::PairContext&, ParticleSet& particles
     p[w] = m_eos.pressure(rho[w]);
     wallVelocity[w - first] = v[w];
   });
+}
+
+void DynamicBoundary::initialise(const physics::PairContext& ctx, ParticleSet& particles) const {
+  std::vector<Vec3> unused;
+  AdamiWall(m_eos, m_g).update(ctx, particles, unused);
 }
 
 }  // namespace sph::boundary

@@ -11,7 +11,7 @@ std::vector<std::string> wallTreatmentNames() { return {"adami-2012", "dynamic-b
 std::unique_ptr<WallTreatment> makeWallTreatment(const std::string& name, const physics::TaitEos& eos,
                                                  const Vec3& gravity) {
   if (name == "adami-2012") return std::make_unique<AdamiWall>(eos, gravity);
-  if (name == "dynamic-boundary") return std::make_unique<DynamicBoundary>(eos);
+  if (name == "dynamic-boundary") return std::make_unique<DynamicBoundary>(eos, gravity);
   std::string known;
   for (const auto& n : wallTreatmentNames()) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("/numerics/wall_treatment", "unknown wall treatment \"" + name + "\"; known: " + known);

@@ -148,6 +148,7 @@ void Simulation::initialise(bool hasAcceleration) {
   auto& p = m_particles.p();
   const std::size_t evolving = evolvingDensityCount(m_particles);
   parallelFor(0, evolving, [&](std::size_t i) { p[i] = m_eos.pressure(rho[i]); });
+  if (!hasAcceleration) m_walls->initialise(pairContext(), m_particles);
   m_walls->update(pairContext(), m_particles, m_wallVelocity);
   if (!hasAcceleration) computeAcceleration(m_particles);
   // State-independent reference for detecting a collapsing Δt: the limits of a fluid at rest.

@@ -35,13 +35,13 @@ TEST(HydrostaticTank, AdamiWallIsHydrostaticWithinTwoPercentAndDoesNotDrift) {
   EXPECT_LT(r.maxExcursion, 1.5);
 }
 
-// The dynamic boundary misses the 2 % target: measured 3.7 % at H/Δx = 20 and 4.2 % at 40
-// (docs/validation.md). Its wall particles repel the fluid from about one spacing away, so
-// the column stands on a cushion; this test holds it to what it reaches (5 %) so a
-// regression still shows.
-TEST(HydrostaticTank, DynamicBoundaryIsHydrostaticWithinFivePercentAndDoesNotDrift) {
+// The dynamic boundary misses the 2 % target: measured 1.3 % at H/Δx = 10 but 2.6 % at 20
+// and 2.8 % at 40 (docs/validation.md). The error grows linearly with depth: the column's
+// pressure gradient is a few per cent too steep throughout, a property of the particle
+// packing the treatment settles into. This test holds it to 3 % so a regression shows.
+TEST(HydrostaticTank, DynamicBoundaryIsHydrostaticWithinThreePercentAndDoesNotDrift) {
   const checks::HydrostaticCheck r = runTank("dynamic-boundary", 20, 1.0, 1.0);
-  EXPECT_LT(r.maxPressureError, 0.05);
+  EXPECT_LT(r.maxPressureError, 0.03);
   EXPECT_LT(r.centreDrift, 0.05);
   EXPECT_LT(r.maxExcursion, 1.5);
 }

@@ -23,6 +23,9 @@ class WallTreatment {
   /// `ctx.wallVelocity` is not read here.
   virtual void update(const physics::PairContext& ctx, ParticleSet& particles,
                       std::vector<Vec3>& wallVelocity) const = 0;
+  /// Called once at the start of a fresh run (not on restart), before update(): sets the
+  /// initial wall state from the initial fluid. Default: nothing.
+  virtual void initialise(const physics::PairContext& /*ctx*/, ParticleSet& /*particles*/) const {}
 };
 
 /// Builds the treatment registered under `name`; ConfigError (path
