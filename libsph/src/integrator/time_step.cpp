@@ -26,6 +26,7 @@ TimeStepLimits timeStepLimits(const ParticleSet& particles, const TimeStepParame
     amax2 = std::max(amax2, a[i].squaredNorm());
   }
   TimeStepLimits limits;
+  limits.maxSpeed = std::sqrt(vmax2);
   limits.acoustic = params.cfl * params.h / (params.c0 + std::sqrt(vmax2));
   if (params.mu > 0.0) limits.viscous = 0.125 * params.h * params.h * params.rho0 / params.mu;
   if (amax2 > 0.0) limits.force = 0.25 * std::sqrt(params.h / std::sqrt(amax2));

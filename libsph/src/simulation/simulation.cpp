@@ -179,6 +179,7 @@ void Simulation::step(Real dtMax) {
     throw NumericalError(m_step + 1, m_particles.id()[worst], "time step", msg.str());
   }
   const Real dt = std::min(dtStable, dtMax);
+  m_stepMaxSpeed = limits.maxSpeed;
   m_integrator.step(m_particles, dt, *this);
   m_time += dt;
   ++m_step;
@@ -239,8 +240,7 @@ std::size_t Simulation::evolvingDensityCount(const ParticleSet& particles) const
 bool Simulation::computeShift(const ParticleSet& particles, Real dt, std::vector<Vec3>& shift) {
   if (!m_shifting) return false;
   shift.resize(particles.fluidCount());
-  const Real uMax = diagnostics::flowStats(particles, m_eos.rho0()).maxSpeed;
-  m_shifting->computeShift(pairContext(), dt, uMax, shift);
+  m_shifting->computeShift(pairContext(), dt, m_stepMaxSpeed, shift);
   return true;
 }
 

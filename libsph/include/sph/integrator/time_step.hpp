@@ -22,6 +22,7 @@ struct TimeStepLimits {
   Real viscous = std::numeric_limits<Real>::infinity();   ///< 0.125 h² ρ0/μ
   Real force = std::numeric_limits<Real>::infinity();     ///< 0.25 √(h/|a|max)
   Real capillary = std::numeric_limits<Real>::infinity(); ///< 0.25 √(ρ0 h³/(2πσ))
+  Real maxSpeed = 0.0;  ///< the |u|max the limits were computed with [m/s]
   Real dt() const;
   /// Name of the binding limit ("acoustic", "viscous", "force", "capillary").
   const char* binding() const;

@@ -88,6 +88,7 @@ class Simulation final : private integrator::RateModel {
   long m_step = 0;
   Real m_lastDt = 0.0;
   Real m_referenceDt = 0.0;  // Δt limits of the fluid at rest [s]
+  Real m_stepMaxSpeed = 0.0;  // |u|max at the start of the current step [m/s] (particle shifting)
 };
 
 /// Wall thickness [m] a case uses: wall_layers × Δx, or enough whole layers to cover the
