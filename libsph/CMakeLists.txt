@@ -3,6 +3,7 @@
 
 add_library(sph
   src/kernel/kernel.cpp
+  src/kernel/lattice_sums.cpp
   src/particles/particle_set.cpp
   src/particles/lattice.cpp
   src/neighbours/neighbour_search.cpp

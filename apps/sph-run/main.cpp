@@ -186,12 +186,7 @@ int run(const Options& opt) {
       // Step towards the event, watching the step budget and drawing the bar.
       while (sim->time() < nextEvent) {
         if (maxSteps > 0 && sim->stepCount() >= maxSteps) break;
-        const double remaining = nextEvent - sim->time();
-        sim->step(remaining);
-        if (sim->lastDt() >= remaining) {
-          // Land exactly on the event (Simulation::advanceTo does the same).
-          sim->advanceTo(nextEvent);
-        }
+        sim->stepTowards(nextEvent);
         bar.update(sim->time(), sim->stepCount());
       }
       if (maxSteps > 0 && sim->stepCount() >= maxSteps && sim->time() < nextEvent) {

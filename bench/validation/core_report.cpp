@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "sph/kernel/kernel.hpp"
+#include "sph/kernel/lattice_sums.hpp"
 #include "sph/simulation/standard_cases.hpp"
 #include "sph/simulation/validation_checks.hpp"
 
@@ -81,16 +81,7 @@ int main(int argc, char** argv) {
       run("kernel_sum", std::string(name) + "-3d", ratio10, [&] {
         const Real h = ratio10 / 10.0;
         const auto k = sph::kernel::makeKernel(name, h, sph::Dimension::Three);
-        Real worst = 0;
-        const int reach = static_cast<int>(std::ceil(2 * h)) + 1;
-        for (const sph::Vec3& off : {sph::Vec3(0, 0, 0), sph::Vec3(0.31, 0.17, 0.43), sph::Vec3(0.5, 0.5, 0.5)}) {
-          Real sum = 0;
-          for (int i = -reach; i <= reach; ++i)
-            for (int j = -reach; j <= reach; ++j)
-              for (int l = -reach; l <= reach; ++l)
-                sum += std::visit([&](const auto& W) { return W.W((off - sph::Vec3(i, j, l)).norm()); }, k);
-          worst = std::max(worst, std::abs(sum - 1));
-        }
+        const Real worst = sph::kernel::latticeSums(k, sph::Dimension::Three).sum;
         return Row{"kernel_sum", std::string(name) + "-3d", ratio10, worst, 1e-3, "-", "resolution = 10 h/dx"};
       });
     }

@@ -44,7 +44,9 @@ Real interactionRadius(const CaseConfig& c, const kernel::Kernel& k) {
   return radius;
 }
 
-std::unique_ptr<physics::AccelerationTerm> makeSurfaceTension(const CaseConfig& c) {
+}  // namespace
+
+physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& c) {
   const auto& st = c.numerics.surfaceTension;
   if (st.model != "tartakovsky-meakin-2005") {
     throw ConfigError("/numerics/surface_tension/model",
@@ -56,8 +58,10 @@ std::unique_ptr<physics::AccelerationTerm> makeSurfaceTension(const CaseConfig& 
   const Real range = st.rangeRatio * c.numerics.spacing;
   const Real s = st.strengthFactor *
                  physics::continuumPairStrength(c.fluid.surfaceTension, c.numerics.spacing, range, c.numerics.dimension);
-  return std::make_unique<physics::TartakovskyMeakin2005Force>(s, range, st.wallRatio);
+  return physics::TartakovskyMeakin2005Force(s, range, st.wallRatio);
 }
+
+namespace {
 
 Domain domainOf(const CaseConfig& c) {
   const auto& d = c.geometry.domain;
@@ -80,6 +84,10 @@ std::string vecString(const Vec3& v) {
 
 }  // namespace
 
+InitialState initialStateFromGeometry(const CaseConfig& config) {
+  return InitialState{buildFromGeometry(config, eosOf(config))};
+}
+
 Real wallThickness(const CaseConfig& config) {
   const Real dx = config.numerics.spacing;
   if (config.numerics.wallLayers > 0) return config.numerics.wallLayers * dx;
@@ -96,8 +104,7 @@ Simulation::Simulation(CaseConfig config)
       m_search(m_domain, interactionRadius(m_config, m_kernel), m_config.numerics.skinRatio * smoothingLength(m_config)) {
   // Lay the particles out along a Morton curve once, so neighbours sit close in memory.
   // Only here: a restarted run keeps the order it was saved in, so it stays bit-identical.
-  m_particles.permute(mortonOrder(m_particles.x(), m_domain.lo(), interactionRadius(m_config, m_kernel),
-                                  m_particles.fluidCount()));
+  m_particles.permute(mortonOrder(m_particles.x(), m_domain.lo(), m_search.cutoff(), m_particles.fluidCount()));
   initialise(false);
 }
 
@@ -131,7 +138,9 @@ void Simulation::initialise(bool hasAcceleration) {
   if (m_config.gravity.squaredNorm() > 0.0) {
     m_accelerationTerms.push_back(std::make_unique<physics::Gravity>(m_config.gravity));
   }
-  if (m_config.fluid.surfaceTension > 0.0) m_accelerationTerms.push_back(makeSurfaceTension(m_config));
+  if (m_config.fluid.surfaceTension > 0.0) {
+    m_accelerationTerms.push_back(std::make_unique<physics::TartakovskyMeakin2005Force>(surfaceTensionForce(m_config)));
+  }
   m_walls = boundary::makeWallTreatment(num.wallTreatment, m_eos, m_config.gravity);
   m_shifting = physics::makeParticleShifting(num.particleShifting, m_kernel, num.spacing);
 
@@ -165,6 +174,24 @@ integrator::TimeStepLimits Simulation::timeStepLimits() const {
 
 void Simulation::step(Real dtMax) {
   const integrator::TimeStepLimits limits = timeStepLimits();
+  takeStep(limits, std::min(limits.dt(), dtMax));
+}
+
+void Simulation::stepTowards(Real t) {
+  const integrator::TimeStepLimits limits = timeStepLimits();
+  const Real dtStable = limits.dt();
+  const Real remaining = t - m_time;
+  Real dt = std::min(dtStable, remaining);
+  if (remaining > dtStable && remaining < 2.0 * dtStable) dt = 0.5 * remaining;
+  takeStep(limits, dt);
+  if (dt >= remaining) m_time = t;  // the landing step: remove the sum's round-off
+}
+
+void Simulation::advanceTo(Real t) {
+  while (m_time < t) stepTowards(t);
+}
+
+void Simulation::takeStep(const integrator::TimeStepLimits& limits, Real dt) {
   const Real dtStable = limits.dt();
   if (!(dtStable > kCollapseRatio * m_referenceDt)) {
     // Find the particle driving the collapse: the largest acceleration.
@@ -178,26 +205,12 @@ void Simulation::step(Real dtMax) {
         << m_referenceDt << " s), acceleration " << vecString(a[worst]) << " m/s^2";
     throw NumericalError(m_step + 1, m_particles.id()[worst], "time step", msg.str());
   }
-  const Real dt = std::min(dtStable, dtMax);
   m_stepMaxSpeed = limits.maxSpeed;
   m_integrator.step(m_particles, dt, *this);
   m_time += dt;
   ++m_step;
   m_lastDt = dt;
   checkState();
-}
-
-void Simulation::advanceTo(Real t) {
-  while (m_time < t) {
-    const Real remaining = t - m_time;
-    // Land exactly on t: shorten the last step, and split a slightly-too-long remainder in
-    // two so no step is tiny.
-    const Real dtStable = timeStepLimits().dt();
-    Real dtMax = remaining;
-    if (remaining > dtStable && remaining < 2.0 * dtStable) dtMax = 0.5 * remaining;
-    step(dtMax);
-    if (m_lastDt >= remaining) m_time = t;  // the final step: remove the sum's round-off
-  }
 }
 
 void Simulation::checkPositions() {

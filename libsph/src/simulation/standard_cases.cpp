@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "sph/scenario/builder.hpp"
 
 namespace sph::cases {
 
@@ -139,8 +138,7 @@ CaseConfig staticDrop2D(int particlesAcrossRadius, Real rangeRatio) {
 
 InitialState staticDropInitialState(const CaseConfig& config) {
   const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
-  const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};
-  InitialState init{scenario::buildParticles(config.geometry, lattice, eos, config.gravity)};
+  InitialState init = initialStateFromGeometry(config);
   const Real H = config.numerics.surfaceTension.rangeRatio * config.numerics.spacing;
   const Real R = config.geometry.fluid.front().radius;
   const Real sigma = config.fluid.surfaceTension;
@@ -150,8 +148,7 @@ InitialState staticDropInitialState(const CaseConfig& config) {
 
 InitialState taylorGreenInitialState(const CaseConfig& config) {
   const physics::TaitEos eos(config.fluid.density, config.fluid.soundSpeed, config.fluid.gamma);
-  const scenario::LatticeSpec lattice{config.numerics.dimension, config.numerics.spacing, 0.0};
-  InitialState init{scenario::buildParticles(config.geometry, lattice, eos, config.gravity)};
+  InitialState init = initialStateFromGeometry(config);
   const Real U = 1.0, L = 1.0, rho0 = config.fluid.density;
   for (std::size_t i = 0; i < init.particles.fluidCount(); ++i) {
     const Vec3& x = init.particles.x()[i];

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "sph/physics/surface_tension.hpp"
 #include "sph/simulation/standard_cases.hpp"
 
 namespace sph::checks {
@@ -92,15 +91,10 @@ Real virialPressure2D(const Simulation& sim, const Vec3& centre, Real radius) {
   const auto& rho = ps.rho();
   const auto& p = ps.p();
   const std::size_t fluid = ps.fluidCount();
-  const auto& st = config.numerics.surfaceTension;
-  const Real range = st.rangeRatio * config.numerics.spacing;
-  const Real s = config.fluid.surfaceTension > 0.0
-                     ? st.strengthFactor * physics::continuumPairStrength(config.fluid.surfaceTension,
-                                                                          config.numerics.spacing, range,
-                                                                          config.numerics.dimension)
-                     : 0.0;
-  const Real support = kernel::supportRadius(sim.kernel());
-  const Real cutoff = std::max(support, range);
+  const bool tension = config.fluid.surfaceTension > 0.0;
+  const physics::TartakovskyMeakin2005Force force =
+      tension ? surfaceTensionForce(config) : physics::TartakovskyMeakin2005Force(0.0, 1.0, 0.0);
+  const Real cutoff = sim.neighbours().cutoff();
   Real virial = 0.0;
   std::visit(
       [&](const auto& W) {
@@ -113,7 +107,7 @@ Real virialPressure2D(const Simulation& sim, const Vec3& centre, Real radius) {
             // Pressure force on a from b: −m_a m_b (p_a/ρ_a² + p_b/ρ_b²) ∇_a W_ab.
             const Real fp = -m[a] * m[b] * (p[a] / (rho[a] * rho[a]) + p[b] / (rho[b] * rho[b])) * W.gradFactor(r);
             Real f = fp * r * r;  // r_ab·f_ab for the pressure part
-            if (r < range && b < fluid) f += s * std::cos(1.5 * kPi * r / range) * r;
+            if (tension && b < fluid) f += force.pairForce(r) * r;
             virial += f;
           }
         }

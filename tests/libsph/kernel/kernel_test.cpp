@@ -6,6 +6,7 @@
 
 #include "sph/core/error.hpp"
 #include "sph/kernel/kernel.hpp"
+#include "sph/kernel/lattice_sums.hpp"
 
 namespace sph::kernel {
 namespace {
@@ -40,45 +41,14 @@ TEST_P(EveryKernel, IntegratesToOneContinuously) {
 // lattice points. Their deviation from 1 and 0 is a property of the kernel and of h/Δx
 // (docs/validation.md tabulates it): ~1e-3–1e-2 at the default h = 1.3 Δx, below the 1e-3 of
 // validation.md §2 once h/Δx = 3.
-struct LatticeSums {
-  Real sum = 0.0;       // |Σ W Δx^d − 1|, worst over the probe points
-  Real gradient = 0.0;  // h |Σ ∇W Δx^d|, worst over the probe points
-};
-
-LatticeSums latticeSums(const Kernel& k, int dims, bool onLatticeOnly) {
-  const int reach = static_cast<int>(std::ceil(supportRadius(k))) + 1;
-  const Real h = smoothingLength(k);
-  LatticeSums worst;
-  std::vector<Vec3> probes{Vec3(0, 0, 0)};
-  if (!onLatticeOnly) probes.insert(probes.end(), {Vec3(0.31, 0.17, 0.43), Vec3(0.5, 0.5, 0.5), Vec3(0.25, 0, 0)});
-  for (const Vec3& offset : probes) {
-    Real sum = 0.0;
-    Vec3 grad = Vec3::Zero();
-    const int kz = dims == 3 ? reach : 0;
-    for (int i = -reach; i <= reach; ++i)
-      for (int j = -reach; j <= reach; ++j)
-        for (int l = -kz; l <= kz; ++l) {
-          const Vec3 xab(offset.x() - i, offset.y() - j, dims == 3 ? offset.z() - l : 0.0);
-          const Real r = xab.norm();
-          std::visit([&](const auto& W) {
-            sum += W.W(r);
-            grad += W.gradFactor(r) * xab;
-          }, k);
-        }
-    worst.sum = std::max(worst.sum, std::abs(sum - 1.0));
-    worst.gradient = std::max(worst.gradient, h * grad.norm());
-  }
-  return worst;
-}
-
 TEST_P(EveryKernel, LatticeSumsReachTheTargetAndConvergeWithSmoothingRatio) {
   // Δx = 1. At h/Δx = 3 both sums meet validation.md §2 (1e-3; the gradient sum of the
   // Wendland kernel in 2-D is 1.7e-3 there, hence 2e-3).
-  const LatticeSums fine = latticeSums(make(3.0), dims(), false);
+  const LatticeSums fine = latticeSums(make(3.0), GetParam().dim);
   EXPECT_LT(fine.sum, 1e-3);
   EXPECT_LT(fine.gradient, 2e-3);
   // At the solver's default h = 1.3 Δx they are within 1.1 % and 5 %.
-  const LatticeSums coarse = latticeSums(make(1.3), dims(), false);
+  const LatticeSums coarse = latticeSums(make(1.3), GetParam().dim);
   EXPECT_LT(coarse.sum, 1.1e-2);
   EXPECT_LT(coarse.gradient, 5e-2);
   EXPECT_LT(fine.sum, coarse.sum);
@@ -87,13 +57,13 @@ TEST_P(EveryKernel, LatticeSumsReachTheTargetAndConvergeWithSmoothingRatio) {
 
 TEST_P(EveryKernel, GradientSumVanishesAtLatticePoints) {
   for (Real ratio : {1.2, 1.3, 1.5, 2.0}) {
-    EXPECT_LT(latticeSums(make(ratio), dims(), true).gradient, 1e-12) << "h/dx=" << ratio;
+    EXPECT_LT(latticeSums(make(ratio), GetParam().dim, true).gradient, 1e-12) << "h/dx=" << ratio;
   }
 }
 
 TEST(CubicSpline, LatticeSumIsWithinOnePerMilleAtTwoSmoothingLengths) {
   for (Dimension d : {Dimension::Two, Dimension::Three}) {
-    EXPECT_LT(latticeSums(CubicSpline(2.0, d), toInt(d), false).sum, 1e-3);
+    EXPECT_LT(latticeSums(CubicSpline(2.0, d), d).sum, 1e-3);
   }
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "sph/scenario/builder.hpp"
 #include "sph/simulation/simulation.hpp"
 #include "sph/simulation/standard_cases.hpp"
 
@@ -30,8 +29,7 @@ Simulation randomPeriodicBox(Dimension dim, int across, Real sigma = 0.0) {
   c.geometry.fluid.push_back(box);
   c.geometry.domain.max = Vec3(1, 1, 1);
   c.geometry.domain.periodic = {true, true, true};
-  const physics::TaitEos eos(1.0, c.fluid.soundSpeed, 7.0);
-  InitialState init{scenario::buildParticles(c.geometry, {dim, c.numerics.spacing, 0.0}, eos, c.gravity)};
+  InitialState init = initialStateFromGeometry(c);
   std::mt19937 rng(11);
   std::normal_distribution<Real> n(0.0, 0.3);
   for (auto& v : init.particles.v()) v = Vec3(0.2 + n(rng), -0.1 + n(rng), dim == Dimension::Three ? n(rng) : 0.0);

@@ -12,6 +12,7 @@
 #include "sph/neighbours/domain.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
 #include "sph/physics/particle_shifting.hpp"
+#include "sph/physics/surface_tension.hpp"
 #include "sph/physics/tait_eos.hpp"
 #include "sph/physics/term.hpp"
 #include "sph/simulation/case_config.hpp"
@@ -40,7 +41,11 @@ class Simulation final : private integrator::RateModel {
   /// Advances one step of Δt = min(stable Δt, dtMax) [s].
   /// @throws NumericalError on NaN, a particle leaving the domain, or Δt collapsing.
   void step(Real dtMax = std::numeric_limits<Real>::infinity());
-  /// Steps until time() == t exactly (the last step is shortened to land on t).
+  /// One step towards time t [s] (> time()): the stable step, shortened to land exactly on t,
+  /// and a remainder between one and two stable steps split in two so no step is tiny. The
+  /// same rule whoever drives the run, so step sequences (and restarts) agree.
+  void stepTowards(Real t);
+  /// Steps until time() == t exactly (stepTowards until there).
   void advanceTo(Real t);
 
   Real time() const { return m_time; }
@@ -60,6 +65,7 @@ class Simulation final : private integrator::RateModel {
 
  private:
   void initialise(bool hasAcceleration);
+  void takeStep(const integrator::TimeStepLimits& limits, Real dt);
   physics::PairContext pairContext() const;
   void checkPositions();
   void checkState() const;
@@ -94,5 +100,14 @@ class Simulation final : private integrator::RateModel {
 /// Wall thickness [m] a case uses: wall_layers × Δx, or enough whole layers to cover the
 /// kernel support when wall_layers is 0.
 Real wallThickness(const CaseConfig& config);
+
+/// The particles of the case's geometry as an InitialState, for callers that set a custom
+/// initial field (velocity, density) before constructing a Simulation from it.
+InitialState initialStateFromGeometry(const CaseConfig& config);
+
+/// The surface-tension pair force a case with σ > 0 uses: strength factor × the continuum
+/// strength for σ, range H = range_ratio × Δx, wall ratio λ.
+/// @throws ConfigError for an unknown model or a non-positive range.
+physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& config);
 
 }  // namespace sph
