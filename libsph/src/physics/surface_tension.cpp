@@ -1,16 +1,18 @@
 #include "sph/physics/surface_tension.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include "sph/core/error.hpp"
+#include "sph/neighbours/pair_batch.hpp"
 #include "sph/neighbours/pair_loop.hpp"
 
 namespace sph::physics {
 
 TartakovskyMeakin2005Force::TartakovskyMeakin2005Force(Real strength, Real range, std::vector<Real> wallRatioByBlock)
-    : m_s(strength), m_range(range), m_lambda(std::move(wallRatioByBlock)) {
+    : m_s(strength), m_range(range), m_inverseRange(1.0 / range), m_lambda(std::move(wallRatioByBlock)) {
   if (!(range > 0.0)) throw Error("TartakovskyMeakin2005Force: range H must be > 0 [m], got " + std::to_string(range));
   if (m_lambda.empty()) m_lambda.push_back(0.0);
 }
@@ -26,16 +28,68 @@ void TartakovskyMeakin2005Force::addAcceleration(const PairContext& ctx, std::sp
                   std::to_string(m_lambda.size()) + " wall ratios given");
     }
   }
-  const Real k = 1.5 * kPi / m_range;
+  // s_ab of a wall neighbour, by block: λ_k s.
+  std::vector<Real> wallStrength(m_lambda.size());
+  for (std::size_t k = 0; k < m_lambda.size(); ++k) wallStrength[k] = m_lambda[k] * m_s;
+  const Real range2 = m_range * m_range;
+  const Real inverseRange = m_inverseRange;
+  // A row is gathered into a batch (the pairs inside H, fluid first, in row order), the shape
+  // cos(1.5 π r/H)/r is evaluated over the batch two pairs at a time, and the sum runs in row
+  // order: the same pairs and order as forEachNeighbour, without its branch per candidate.
+  auto body = [&]<bool kPeriodic>(std::size_t a, PairBatch& batch) {
+    const auto row = ctx.pairForceNeighbours.of(a);
+    const auto split = static_cast<std::size_t>(std::lower_bound(row.begin(), row.end(), fluid) - row.begin());
+    batch.reserve(row.size());
+    batch.size = 0;
+    batch.template gather<kPeriodic>(x[a], row, 0, split, x, ctx.domain, range2);
+    const std::size_t fluidPairs = batch.size;
+    batch.template gather<kPeriodic>(x[a], row, split, row.size(), x, ctx.domain, range2);
+    evaluateShapeOverDistance(batch, inverseRange);
+    const Vec3* X = batch.xab.data();
+    const Real* f = batch.F.data();
+    Vec3 fluidSum = Vec3::Zero(), wallSum = Vec3::Zero();
+    std::size_t k = 0;
+    for (; k < fluidPairs; ++k) fluidSum += f[k] * X[k];
+    for (; k < batch.size; ++k) wallSum += (wallStrength[static_cast<std::size_t>(block[batch.j[k]])] * f[k]) * X[k];
+    acc[a] += (m_s * fluidSum + wallSum) / m[a];
+  };
   // Rows of owned fluid only: mirror ghosts get their acceleration from their sources.
-  parallelFor(0, ctx.particles.ownedFluidCount(), [&](std::size_t a) {
-    Vec3 sum = Vec3::Zero();
-    forEachNeighbour(a, x, ctx.neighbours, ctx.domain, m_range, [&](std::size_t b, const Vec3& xab, Real r) {
-      const Real strength = b < fluid ? m_s : m_lambda[static_cast<std::size_t>(block[b])] * m_s;
-      sum += (strength * std::cos(k * r) / r) * xab;
-    });
-    acc[a] += sum / m[a];
-  });
+  const std::size_t owned = ctx.particles.ownedFluidCount();
+  if (ctx.domain.anyPeriodic()) {
+    parallelForWithScratch<PairBatch>(0, owned, [&](std::size_t a, PairBatch& batch) { body.template operator()<true>(a, batch); });
+  } else {
+    parallelForWithScratch<PairBatch>(0, owned, [&](std::size_t a, PairBatch& batch) { body.template operator()<false>(a, batch); });
+  }
+}
+
+void evaluateShapeOverDistance(PairBatch& batch, Real inverseRange) {
+  const std::size_t n = batch.size;
+  Real* r2 = batch.r2.data();
+  Real* r = batch.r.data();
+  Real* f = batch.F.data();
+#if defined(__SSE2__)
+  // tartakovskyMeakinShape's operations lane-wise, two pairs at a time.
+  const auto& c = detail::kTartakovskyMeakinShape;
+  if (n % 2 == 1) r2[n] = r2[n - 1];  // padding lane, ignored
+  const __m128d vInv = _mm_set1_pd(inverseRange), two = _mm_set1_pd(2.0), one = _mm_set1_pd(1.0);
+  for (std::size_t k = 0; k < n; k += 2) {
+    const __m128d vr = _mm_sqrt_pd(_mm_loadu_pd(&r2[k]));
+    const __m128d u = _mm_sub_pd(_mm_mul_pd(two, _mm_mul_pd(vr, vInv)), one);
+    const __m128d u2 = _mm_mul_pd(u, u);
+    __m128d even = _mm_set1_pd(c[24]), odd = _mm_set1_pd(c[25]);
+    for (int j = 22; j >= 0; j -= 2) {
+      even = _mm_add_pd(_mm_mul_pd(even, u2), _mm_set1_pd(c[static_cast<std::size_t>(j)]));
+      odd = _mm_add_pd(_mm_mul_pd(odd, u2), _mm_set1_pd(c[static_cast<std::size_t>(j + 1)]));
+    }
+    _mm_storeu_pd(&r[k], vr);
+    _mm_storeu_pd(&f[k], _mm_div_pd(_mm_add_pd(even, _mm_mul_pd(u, odd)), vr));
+  }
+#else
+  for (std::size_t k = 0; k < n; ++k) {
+    r[k] = std::sqrt(r2[k]);
+    f[k] = tartakovskyMeakinShape(r[k] * inverseRange) / r[k];
+  }
+#endif
 }
 
 std::vector<std::string> surfaceTensionNames() { return {"tartakovsky-meakin-2005", "csf-free-surface"}; }

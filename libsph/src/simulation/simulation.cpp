@@ -242,8 +242,16 @@ void Simulation::rebuildNeighbours() {
   // Adami walls read only their fluid neighbours (and a dynamic boundary's continuity sums
   // over all of them): wall rows without wall–wall pairs then suffice. The first wall index
   // moves when the ghost count changes, so this is set at every rebuild.
-  if (!m_walls->evolvesWallDensity()) m_search.setOneSidedRowsFrom(m_particles.fluidCount());
+  // Their rows need only the kernel support, however long the surface-tension range of the
+  // fluid rows (the wall adhesion force is summed in the fluid rows).
+  if (!m_walls->evolvesWallDensity()) {
+    m_search.setOneSidedRowsFrom(m_particles.fluidCount(), kernel::supportRadius(m_kernel));
+  }
   m_search.setEmptyRows(m_particles.ownedFluidCount(), m_particles.fluidCount());
+  // The kernel terms read lists at the kernel support; only the pair force needs the longer
+  // range (H = 5 Δx in impacts: ~590 candidates a row against ~74).
+  const Real support = kernel::supportRadius(m_kernel);
+  m_search.setInnerCutoff(support < m_search.cutoff() ? support : 0.0);
   m_search.update(m_particles.x(), true);
 }
 
@@ -260,7 +268,7 @@ Domain Simulation::unfoldedDomain() const {
 }
 
 physics::PairContext Simulation::pairContext() const {
-  return physics::PairContext{m_particles, m_search.list(), m_domain, m_kernel, m_wallVelocity};
+  return physics::PairContext{m_particles, m_search.innerList(), m_search.list(), m_domain, m_kernel, m_wallVelocity};
 }
 
 integrator::TimeStepLimits Simulation::timeStepLimits() const {

@@ -96,6 +96,87 @@ TEST_P(RandomCloud, SkinKeepsListsCompleteUntilHalfSkinDisplacement) {
   EXPECT_LE(rebuilds, 15);
 }
 
+// One-sided rows (fixed walls after the fluid) at a reach shorter than the cutoff: the rows
+// below the split stay complete at the cutoff; a row at or above it holds exactly the
+// particles below the split within its own reach + skin, in ascending order, on a grid of
+// that reach (its own cells, not the cutoff's).
+TEST_P(RandomCloud, OneSidedRowsHoldTheLowParticlesWithinTheirOwnReach) {
+  const auto param = GetParam();
+  const Domain domain(Vec3(-0.3, 0.1, 0.0), Vec3(0.7, 0.9, 0.6), param.periodic, param.dim);
+  const std::size_t n = param.dim == Dimension::Three ? 3000 : 1500;
+  const auto x = randomCloud(n, domain, 11);
+  const Real cutoff = 0.1, skin = 0.01, wallReach = 0.045;
+  const std::size_t split = n / 3;
+  NeighbourSearch search(domain, cutoff, skin);
+  search.setOneSidedRowsFrom(split, wallReach);
+  EXPECT_EQ(search.oneSidedCutoff(), wallReach);
+  search.update(x);
+  const NeighbourList& list = search.list();
+  const Real reach = wallReach + skin;
+  for (std::size_t i = split; i < n; ++i) {
+    std::vector<std::uint32_t> expected;
+    for (std::size_t j = 0; j < split; ++j) {
+      if (domain.separation(x[i], x[j]).squaredNorm() < reach * reach) expected.push_back(static_cast<std::uint32_t>(j));
+    }
+    const auto row = list.of(i);
+    ASSERT_EQ(std::vector<std::uint32_t>(row.begin(), row.end()), expected) << "row " << i;
+  }
+  for (std::size_t i = 0; i < split; ++i) {
+    std::set<std::uint32_t> expected, found;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i && domain.separation(x[i], x[j]).norm() < cutoff) expected.insert(static_cast<std::uint32_t>(j));
+    }
+    const auto row = list.of(i);
+    ASSERT_TRUE(std::is_sorted(row.begin(), row.end()));
+    for (auto j : row) {
+      if (domain.separation(x[i], x[j]).norm() < cutoff) found.insert(j);
+    }
+    ASSERT_EQ(found, expected) << "row " << i;
+  }
+}
+
+// Inner lists (the kernel support inside a longer pair-force range) are the lists a search
+// at the inner cutoff builds: the same candidates in the same order, for complete and
+// one-sided rows, and they follow every rebuild.
+TEST_P(RandomCloud, InnerListsEqualTheListsOfASearchAtTheInnerCutoff) {
+  const auto param = GetParam();
+  const Domain domain(Vec3(-0.3, 0.1, 0.0), Vec3(0.7, 0.9, 0.6), param.periodic, param.dim);
+  const std::size_t n = param.dim == Dimension::Three ? 3000 : 1500;
+  auto x = randomCloud(n, domain, 5);
+  const Real cutoff = 0.12, inner = 0.05, skin = 0.01;
+  const std::size_t split = 2 * n / 3;
+  NeighbourSearch longRange(domain, cutoff, skin), kernelRange(domain, inner, skin);
+  longRange.setOneSidedRowsFrom(split, inner);
+  kernelRange.setOneSidedRowsFrom(split);
+  longRange.setInnerCutoff(inner);
+  for (int build = 0; build < 2; ++build) {
+    longRange.update(x, true);
+    kernelRange.update(x, true);
+    const NeighbourList& got = longRange.innerList();
+    const NeighbourList& want = kernelRange.list();
+    ASSERT_EQ(got.offsets, want.offsets) << "build " << build;
+    ASSERT_EQ(got.indices, want.indices) << "build " << build;
+    EXPECT_GT(longRange.list().pairCount(), 3 * got.pairCount());  // the long lists are longer
+    for (auto& p : x) {
+      p += Vec3(0.003, -0.002, param.dim == Dimension::Three ? 0.001 : 0.0);
+      domain.wrap(p);
+    }
+  }
+  longRange.setInnerCutoff(0.0);
+  longRange.update(x, true);
+  EXPECT_EQ(&longRange.innerList(), &longRange.list());
+  EXPECT_THROW(longRange.setInnerCutoff(0.2), ConfigError);
+}
+
+TEST(NeighbourSearch, RejectsAOneSidedReachBeyondTheCutoff) {
+  const Domain domain(Vec3(0, 0, 0), Vec3(1, 1, 1), {false, false, false}, Dimension::Three);
+  NeighbourSearch search(domain, 0.1, 0.01);
+  EXPECT_THROW(search.setOneSidedRowsFrom(10, 0.11), ConfigError);
+  EXPECT_THROW(search.setOneSidedRowsFrom(10, -0.05), ConfigError);
+  search.setOneSidedRowsFrom(10);
+  EXPECT_EQ(search.oneSidedCutoff(), 0.1);
+}
+
 INSTANTIATE_TEST_SUITE_P(Clouds, RandomCloud,
                          ::testing::Values(CloudCase{Dimension::Three, {false, false, false}},
                                            CloudCase{Dimension::Three, {true, false, false}},

@@ -23,7 +23,7 @@ namespace {
 constexpr const char* kCsf = "csf-free-surface";
 
 physics::PairContext contextOf(const Simulation& sim) {
-  return physics::PairContext{sim.particles(), sim.neighbours().list(), sim.domain(), sim.kernel(), {}};
+  return physics::PairContext{sim.particles(), sim.neighbours().innerList(), sim.neighbours().list(), sim.domain(), sim.kernel(), {}};
 }
 
 physics::CsfFreeSurface::Geometry geometryOf(const Simulation& sim) {

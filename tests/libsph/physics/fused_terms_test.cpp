@@ -82,7 +82,7 @@ TEST_P(FusedTerms, GiveBitIdenticalRatesToTheSeparateTerms) {
   search.update(ps.x(), true);
   std::vector<Vec3> wallVelocity(ps.wallCount());
   for (auto& u : wallVelocity) u = Vec3(n(rng), n(rng), n(rng));
-  const physics::PairContext ctx{ps, search.list(), domain, kernel, wallVelocity};
+  const physics::PairContext ctx{ps, search.list(), search.list(), domain, kernel, wallVelocity};
   const bool dynamic = std::string(f.walls) == "dynamic-boundary";
   const std::size_t count = dynamic ? ps.size() : ps.fluidCount();
 
@@ -143,8 +143,8 @@ TEST(OneSidedWallRows, LeaveTheAdamiWallStateUnchanged) {
   const physics::TaitEos eos(c.fluid.density, c.fluid.soundSpeed, c.fluid.gamma);
   const boundary::AdamiWall walls(eos, c.gravity);
   std::vector<Vec3> uFull, uOneSided;
-  walls.update(physics::PairContext{full, complete.list(), domain, kernel, {}}, full, uFull);
-  walls.update(physics::PairContext{oneSided, restricted.list(), domain, kernel, {}}, oneSided, uOneSided);
+  walls.update(physics::PairContext{full, complete.list(), complete.list(), domain, kernel, {}}, full, uFull);
+  walls.update(physics::PairContext{oneSided, restricted.list(), restricted.list(), domain, kernel, {}}, oneSided, uOneSided);
   for (std::size_t w = full.fluidCount(); w < full.size(); ++w) {
     ASSERT_EQ(full.p()[w], oneSided.p()[w]);
     ASSERT_EQ(full.rho()[w], oneSided.rho()[w]);

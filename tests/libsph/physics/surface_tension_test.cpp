@@ -4,6 +4,7 @@
 // physics checks against Laplace and Young are in capillarity_test.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -25,6 +26,22 @@ TEST(TartakovskyMeakin2005, IsRepulsiveInsideAThirdOfTheRangeAndAttractiveBeyond
   EXPECT_NEAR(f.pairForce(2.0), -2.0, 1e-14);  // strongest attraction at 2H/3
   EXPECT_NEAR(f.pairForce(3.0), 0.0, 1e-14);   // continuous at H
   EXPECT_EQ(f.pairForce(3.0001), 0.0);
+}
+
+// The polynomial that replaces std::cos in the pair force, against cos(1.5 π q) in 80-bit
+// long double on 10^6 + 1 points of [0, 1]: largest error measured 6.7e-16 (std::cos of the
+// rounded double argument 1.5 π q: 6.6e-16); tolerance 1e-15, i.e. ~4 ulp of 1.
+TEST(SurfaceTension, ShapePolynomialMatchesCosine) {
+  const long double pi = 3.14159265358979323846264338327950288L;
+  long double worst = 0.0L;
+  const int n = 1000000;
+  for (int i = 0; i <= n; ++i) {
+    const Real q = static_cast<Real>(i) / n;
+    const long double exact = std::cos(1.5L * pi * static_cast<long double>(q));
+    worst = std::max(worst, std::fabs(static_cast<long double>(physics::tartakovskyMeakinShape(q)) - exact));
+  }
+  EXPECT_LT(static_cast<double>(worst), 1e-15);
+  EXPECT_DOUBLE_EQ(physics::tartakovskyMeakinShape(0.0), 1.0);  // within 4 ulp
 }
 
 TEST(TartakovskyMeakin2005, ContinuumStrengthInvertsTheKirkwoodBuffRelation) {

@@ -12,8 +12,8 @@ namespace sph {
 
 /// Neighbour lists in compressed-row form: the candidates of particle i are
 /// indices[offsets[i] .. offsets[i+1]), sorted ascending and excluding i itself. Candidates
-/// lie within cutoff + skin at build time, so every pair closer than the cutoff is present
-/// until some particle has moved more than skin/2.
+/// lie within cutoff + skin at build time (one-sided rows: their own cutoff + skin), so every
+/// pair closer than the cutoff is present until some particle has moved more than skin/2.
 struct NeighbourList {
   std::vector<std::size_t> offsets;  ///< size n + 1
   std::vector<std::uint32_t> indices;
@@ -50,10 +50,13 @@ class NeighbourSearch {
   /// (for fixed wall particles whose treatment reads only their fluid neighbours: the
   /// wall–wall pairs, most of a wall's candidates, are then never searched or stored).
   /// Rows below `first` are complete. Forces a rebuild at the next update().
-  void setOneSidedRowsFrom(std::size_t first) {
-    m_oneSidedFrom = first;
-    m_reference.clear();
-  }
+  ///
+  /// `oneSidedCutoff` [m] (at most the cutoff; default the cutoff) is the reach of those rows:
+  /// an Adami wall reads its fluid neighbours within the kernel support only, while the
+  /// cutoff may be the longer range of a pair force that fluid rows need (H = 5 Δx against a
+  /// support of 2.6 Δx: the wall rows then hold ~1/8 of the candidates).
+  /// @throws ConfigError when oneSidedCutoff is not in (0, cutoff].
+  void setOneSidedRowsFrom(std::size_t first, Real oneSidedCutoff = 0.0);
 
   /// Rows of particles in [begin, end) are left empty from the next build on (mirror
   /// ghosts: they are neighbours of others but never sum over their own). Columns are not
@@ -64,8 +67,23 @@ class NeighbourSearch {
     m_reference.clear();
   }
 
+  /// Also keep inner lists at a shorter reach from the next build on: the rows of list()
+  /// filtered to the candidates within `innerCutoff` + skin [m], in the same (ascending)
+  /// order. For a pair force whose range H exceeds the kernel support (H = 5 Δx against
+  /// 2.6 Δx): the kernel sweeps then read ~1/8 of the candidates. 0 turns them off (innerList()
+  /// is list()). Derived by filtering, they cost no second cell search and no second sort.
+  /// @throws ConfigError when innerCutoff is not in [0, cutoff].
+  void setInnerCutoff(Real innerCutoff);
+
+  /// Lists within the cutoff + skin (every interaction).
   const NeighbourList& list() const { return m_list; }
+  /// Lists within the inner cutoff + skin (the kernel support), or list() when none is set.
+  const NeighbourList& innerList() const { return m_innerCutoff > 0.0 ? m_inner : m_list; }
+  /// Inner cutoff [m], 0 when none.
+  Real innerCutoff() const { return m_innerCutoff; }
   Real cutoff() const { return m_cutoff; }
+  /// Reach of the one-sided rows [m] (without the skin): the cutoff unless set lower.
+  Real oneSidedCutoff() const { return m_oneSidedCutoff; }
   Real skin() const { return m_skin; }
   /// Number of rebuilds so far.
   long rebuilds() const { return m_rebuilds; }
@@ -73,32 +91,49 @@ class NeighbourSearch {
   Real meanCandidates() const;
 
  private:
-  void build(std::span<const Vec3> x);
-  Int3 cellOf(const Vec3& x) const;
-  std::size_t linear(int cx, int cy, int cz) const {
-    return (static_cast<std::size_t>(cz) * static_cast<std::size_t>(m_cells.y()) +
-            static_cast<std::size_t>(cy)) * static_cast<std::size_t>(m_cells.x()) +
-           static_cast<std::size_t>(cx);
-  }
-
-  Domain m_domain;
-  Real m_cutoff;
-  Real m_skin;
-  Int3 m_cells = Int3::Ones();   // cells per axis
-  Vec3 m_cellSize = Vec3::Ones();
-  Vec3 m_gridLo = Vec3::Zero();
-  std::vector<Vec3> m_reference;  // positions at the last build
+  // A grid of cells at least `reach` wide over the domain (an exact fraction of the length
+  // along periodic axes).
+  struct CellGrid {
+    Int3 cells = Int3::Ones();  // cells per axis
+    Vec3 cellSize = Vec3::Ones();
+    Vec3 lo = Vec3::Zero();
+    Int3 cellOf(const Vec3& x) const;
+    std::size_t linear(int cx, int cy, int cz) const {
+      return (static_cast<std::size_t>(cz) * static_cast<std::size_t>(cells.y()) + static_cast<std::size_t>(cy)) *
+                 static_cast<std::size_t>(cells.x()) +
+             static_cast<std::size_t>(cx);
+    }
+    std::size_t count() const {
+      return static_cast<std::size_t>(cells.x()) * static_cast<std::size_t>(cells.y()) *
+             static_cast<std::size_t>(cells.z());
+    }
+  };
   // Particles binned by cell (counting sort, ascending index inside a cell).
   struct CellBins {
+    CellGrid grid;
+    Real reach2 = 0.0;                   // squared reach (cutoff + skin) of the rows that scan these bins
     std::vector<std::uint32_t> sorted;   // particle indices sorted by cell
     std::vector<std::size_t> cellStart;  // size cells + 1
     std::vector<Real> sortedX;           // positions in cell order: x[0, n), y[n, 2n), z[2n, 3n)
   };
-  std::vector<std::uint32_t> m_cellOfParticle;
-  CellBins m_all;  // every particle
-  CellBins m_low;  // particles below m_oneSidedFrom, for the one-sided rows
+
+  void build(std::span<const Vec3> x);
+  void buildInner(std::span<const Vec3> x);
+  CellGrid gridFor(Real reach) const;
+  void bin(std::span<const Vec3> x, std::size_t count, CellBins& bins);
+
+  Domain m_domain;
+  Real m_cutoff;
+  Real m_skin;
+  Real m_oneSidedCutoff;
+  std::vector<Vec3> m_reference;  // positions at the last build
+  std::vector<std::uint32_t> m_cellOfParticle;  // scratch of bin()
+  CellBins m_all;  // every particle, for the complete rows
+  CellBins m_low;  // particles below m_oneSidedFrom on a grid of the one-sided reach, for the one-sided rows
   std::vector<std::vector<std::uint32_t>> m_chunkRows;  // per-chunk scratch of build()
   NeighbourList m_list;
+  NeighbourList m_inner;  // m_list filtered to m_innerCutoff + skin, when m_innerCutoff > 0
+  Real m_innerCutoff = 0.0;
   std::size_t m_oneSidedFrom = static_cast<std::size_t>(-1);
   std::size_t m_emptyBegin = 0, m_emptyEnd = 0;
   long m_rebuilds = 0;

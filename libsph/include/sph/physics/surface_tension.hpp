@@ -1,11 +1,52 @@
 #pragma once
 /// @file Pairwise inter-particle force for surface tension and wetting.
+#include <array>
 #include <string>
 #include <vector>
 
 #include "sph/physics/term.hpp"
 
+namespace sph {
+struct PairBatch;
+}
+
 namespace sph::physics {
+
+namespace detail {
+// Taylor coefficients of g(u) = cos(3π/4 (1 + u)) = −(√2/2) (cos(a u) + sin(a u)), a = 3π/4,
+// about u = 0: c_k = −(√2/2) σ_k a^k / k!, σ_k = +, +, −, − repeating.
+constexpr std::array<Real, 26> tartakovskyMeakinShapeCoefficients() {
+  std::array<Real, 26> c{};
+  const Real a = 0.75 * kPi;
+  Real term = 0.70710678118654752440;  // √2/2 · a^k / k!
+  for (int k = 0; k < 26; ++k) {
+    if (k > 0) term *= a / k;
+    c[static_cast<std::size_t>(k)] = (k % 4 < 2 ? -term : term);
+  }
+  return c;
+}
+inline constexpr std::array<Real, 26> kTartakovskyMeakinShape = tartakovskyMeakinShapeCoefficients();
+}  // namespace detail
+
+/// cos(1.5 π q) for q ∈ [0, 1], the shape of the Tartakovsky–Meakin pair force, as the
+/// Taylor polynomial of degree 25 about q = 1/2 in u = 2q − 1 (truncation 1e-17 on |u| ≤ 1),
+/// evaluated as even and odd halves in u² (two independent Horner chains).
+/// Why not std::cos: libm's cos, with its range reduction and branches, was 28–31 % of a 3-D
+/// wet-impact profile (every fluid row holds ~590 pairs inside H = 5 Δx); the polynomial is
+/// branch-free and as accurate: its largest error over [0, 1] is 6.7e-16 against an 80-bit
+/// reference, the same as std::cos(1.5 π q) with its rounded argument (test
+/// SurfaceTension.ShapePolynomialMatchesCosine).
+inline Real tartakovskyMeakinShape(Real q) {
+  const auto& c = detail::kTartakovskyMeakinShape;
+  const Real u = 2.0 * q - 1.0;
+  const Real u2 = u * u;
+  Real even = c[24], odd = c[25];
+  for (int k = 22; k >= 0; k -= 2) {
+    even = even * u2 + c[static_cast<std::size_t>(k)];
+    odd = odd * u2 + c[static_cast<std::size_t>(k + 1)];
+  }
+  return even + u * odd;
+}
 
 /// Pairwise inter-particle force of Tartakovsky & Meakin (2005) @cite Tartakovsky2005, the
 /// surface-tension model of Yang, Dai & Kong (2017) @cite Yang2017 (sph-method.md §4–5):
@@ -31,7 +72,7 @@ class TartakovskyMeakin2005Force final : public AccelerationTerm {
   void addAcceleration(const PairContext& ctx, std::span<Vec3> acc) const override;
 
   /// The pair force F(r) along r̂_ab between two liquid particles [N].
-  Real pairForce(Real r) const { return r <= m_range ? m_s * std::cos(1.5 * kPi * r / m_range) : 0.0; }
+  Real pairForce(Real r) const { return r <= m_range ? m_s * tartakovskyMeakinShape(r * m_inverseRange) : 0.0; }
   Real strength() const { return m_s; }
   Real range() const { return m_range; }
   /// λ of wall block k [-].
@@ -40,8 +81,14 @@ class TartakovskyMeakin2005Force final : public AccelerationTerm {
  private:
   Real m_s;
   Real m_range;
+  Real m_inverseRange;
   std::vector<Real> m_lambda;
 };
+
+/// Fills r = √r2 and F = tartakovskyMeakinShape(r/H)/r [1/m] for entries [0, size) of a
+/// gathered batch (1/H = `inverseRange`), two pairs at a time with the scalar function's
+/// operations lane-wise (the same values as the scalar loop).
+void evaluateShapeOverDistance(PairBatch& batch, Real inverseRange);
 
 /// Names of the surface-tension models, for the case format ("tartakovsky-meakin-2005",
 /// "csf-free-surface"; the factory is sph::makeSurfaceTension, simulation/surface_tension_model.hpp).

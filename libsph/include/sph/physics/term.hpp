@@ -18,7 +18,11 @@ namespace sph::physics {
 /// or, with the Adami wall, the extrapolated no-slip velocity.
 struct PairContext {
   const ParticleSet& particles;
+  /// Candidates within the kernel support + skin: every kernel term reads these.
   const NeighbourList& neighbours;
+  /// Candidates within the pair-force range H + skin (the Tartakovsky–Meakin force); the same
+  /// object as `neighbours` when H does not exceed the kernel support.
+  const NeighbourList& pairForceNeighbours;
   const Domain& domain;
   const kernel::Kernel& kernel;
   std::span<const Vec3> wallVelocity;
