@@ -8,10 +8,14 @@ Reads the outcome tables that sph-batch wrote for the campaign's batch files
   OUT/img/campaign_*.png            beta_max vs We, beta(t*), theta trend, convergence, crown radius,
                                     splash onset, crown height, secondary droplets
   OUT/data/campaign_targets.csv     the same verdicts as a table (what tests and scripts read)
+  MODELS/dropwall_fit_campaign_resL.json (+ folder)  the impact model fitted on the campaign, with
+                                    held-out errors and the regime map img/campaign_regime_map.png
+                                    (section 9, campaign_model.py; MODELS is --models, default OUT/models)
 
     /usr/bin/python3 bench/validation/campaign_report.py \\
         bench/validation/campaign/results/res16 bench/validation/campaign/results/res24 \\
-        bench/validation/campaign/results/res32 -o docs/
+        bench/validation/campaign/results/res32 -o docs/ \\
+        --impact-bin build/release/libimpactmodel --models data/models
 
 (bench/validation/run_campaign.sh runs it after the batches.) A folder may be missing or half
 run: a level without a table reads "not run", a pending case "not run", a case that failed
@@ -37,6 +41,9 @@ import pathlib
 import sys
 
 import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import campaign_model  # noqa: E402
 
 import matplotlib
 
@@ -365,9 +372,12 @@ def yarin_weiss_fit(c):
 
 # ---------------------------------------------------------------------------------------------
 class Report:
-    def __init__(self, folders, levels, out):
+    def __init__(self, folders, levels, out, impact_bin=None, models=None):
         self.levels = list(levels)
         self.out = pathlib.Path(out)
+        self.root = ROOT
+        self.impact_bin = impact_bin
+        self.models = pathlib.Path(models) if models else self.out / "models"
         self.cases = []          # every row of every table
         self.meta = {}
         self.folders = []
@@ -1120,6 +1130,11 @@ class Report:
         self.crown_height()
         self.secondary()
         self.refused_rows()
+        # §5: the impact model fitted on the campaign (campaign_model.py).
+        self.md += campaign_model.ModelSection(
+            self, self.impact_bin, self.models, Verdict, ROOT,
+            dict(laan=laan, cossali=cossali, beta_tol=BETA_LAAN_TOL, beta_we_range=BETA_WE_RANGE,
+                 cossali_tol=COSSALI_TOL)).write()
         commits = ", ".join(sorted(x for x in self.meta.get("git_commit", []) if x)) or "–"
         versions = ", ".join(sorted(x for x in self.meta.get("version", []) if x)) or "–"
         head = ["# Validation campaign: drop impacts against the literature", "",
@@ -1131,9 +1146,12 @@ class Report:
                 "`bench/validation/campaign/campaign_res*.json`. Regenerate (resumes; a killed run restarts where it "
                 "stopped):", "",
                 "```sh",
-                "cmake --build build/release --target sph-batch",
+                "cmake --build build/release --target sph-batch impact-fit impact-eval",
                 "nice -n 19 bench/validation/run_campaign.sh --level all --threads 1   # or --level 16 first",
-                "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32} -o docs/",
+                "bench/validation/run_campaign.sh --report-only   # the page, its plots and the fitted model only",
+                "# which runs:",
+                "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32} -o docs/ \\",
+                "    --impact-bin build/release/libimpactmodel --models data/models",
                 "```", "",
                 f"Tables read: {', '.join(shown(f) + ('' if p else ' (missing)') for f, p, _ in self.folders)}. "
                 f"Solver version {versions}, commit {commits}. The verdicts below are also in "
@@ -1160,9 +1178,13 @@ def main():
     ap.add_argument("-o", "--output", default="docs", help="output folder (markdown; img/ and data/ inside)")
     ap.add_argument("--levels", default=",".join(map(str, LEVELS_DEFAULT)),
                     help="resolutions D/dx the campaign has (a level without a table reads 'not run')")
+    ap.add_argument("--impact-bin", default=str(ROOT / "build" / "release" / "libimpactmodel"),
+                    help="folder with impact-fit and impact-eval (default: build/release/libimpactmodel)")
+    ap.add_argument("--models", default=None,
+                    help="where the fitted model goes (default OUT/models; run_campaign.sh: data/models)")
     a = ap.parse_args()
     levels = [int(x) for x in a.levels.split(",") if x]
-    Report(a.tables, levels, a.output).write()
+    Report(a.tables, levels, a.output, a.impact_bin, a.models).write()
     print(f"campaign_report: wrote {pathlib.Path(a.output) / 'validation_campaign.md'}")
 
 

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Runs the validation campaign (issue 7): sph-batch on each campaign batch file, coarse level
-# first, then regenerates the report (docs/validation_campaign.md, docs/img/campaign_*.png).
+# first, then regenerates the report (docs/validation_campaign.md, docs/img/campaign_*.png) and
+# the impact model fitted on the campaign (data/models/dropwall_fit_campaign_res<L>.json with its
+# folder: fit report, points, plots, regime map, the table it was fitted on).
 #
 #   nice -n 19 bench/validation/run_campaign.sh --level 16 --threads 1     # coarse level only
 #   bench/validation/run_campaign.sh --level all --threads 2                # everything, in order
 #   bench/validation/run_campaign.sh --level 24 --stop-after 3              # a piece: 3 cases, then the report
 #   bench/validation/run_campaign.sh --report-only                          # the report from what has run
 #
-# It builds nothing: build sph-batch first (cmake --build build/release --target sph-batch) or
-# point --build / SPH_BUILD_DIR at a build folder. It commits nothing.
+# It builds nothing: build sph-batch, impact-fit and impact-eval first
+# (cmake --build build/release --target sph-batch impact-fit impact-eval) or point --build /
+# SPH_BUILD_DIR at a build folder. It commits nothing.
 #
 # Resume: sph-batch writes every table atomically and skips the cases whose record in
 # RESULTS/resN/cases/<hash>.json says ok, so killing this script (or the machine) at any
@@ -25,6 +28,7 @@
 #   --build DIR            build folder holding apps/sph-batch [SPH_BUILD_DIR, default build/release]
 #   --results DIR          result tables [SPH_CAMPAIGN_RESULTS, default bench/validation/campaign/results]
 #   --docs DIR             report output [SPH_CAMPAIGN_DOCS, default docs]
+#   --models DIR           the fitted model's folder [SPH_CAMPAIGN_MODELS, default data/models]
 #   --stop-after N         at most N cases per batch in this call (sph-batch --stop-after)
 #   --no-report            run the batches only
 #   --report-only          regenerate the report only
@@ -39,6 +43,7 @@ threads="${SPH_CAMPAIGN_THREADS:-}"
 build="${SPH_BUILD_DIR:-$root/build/release}"
 results="${SPH_CAMPAIGN_RESULTS:-$here/campaign/results}"
 docs="${SPH_CAMPAIGN_DOCS:-$root/docs}"
+models="${SPH_CAMPAIGN_MODELS:-$root/data/models}"
 python="${SPH_PYTHON:-/usr/bin/python3}"
 stop_after=""
 run_batches=1
@@ -53,6 +58,7 @@ while [ $# -gt 0 ]; do
     --build) build="${2:?--build needs a value}"; shift 2 ;;
     --results) results="${2:?--results needs a value}"; shift 2 ;;
     --docs) docs="${2:?--docs needs a value}"; shift 2 ;;
+    --models) models="${2:?--models needs a value}"; shift 2 ;;
     --stop-after) stop_after="${2:?--stop-after needs a value}"; shift 2 ;;
     --no-report) run_report=0; shift ;;
     --report-only) run_batches=0; shift ;;
@@ -93,5 +99,6 @@ fi
 if [ "$run_report" = 1 ]; then
   dirs=()
   for L in 16 24 32; do dirs+=("$results/res$L"); done
-  "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs"
+  "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --impact-bin "$build/libimpactmodel" \
+    --models "$models"
 fi

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -45,9 +48,12 @@ std::string slurp(const fs::path& file) {
   return s.str();
 }
 
+/// The report on `tables` into `out`, the fitted model into out/models, with this build's
+/// impact-fit and impact-eval.
 int report(const std::vector<fs::path>& tables, const fs::path& out, const fs::path& log) {
   std::string cmd = "\"" + kPython + "\" \"" + kReport + "\"";
   for (const auto& t : tables) cmd += " \"" + t.string() + "\"";
+  cmd += " --impact-bin \"" + std::string(SPH_IMPACT_BIN) + "\" --models \"" + (out / "models").string() + "\"";
   return run(cmd + " -o \"" + out.string() + "\"", log);
 }
 
@@ -174,7 +180,7 @@ TEST(CampaignReport, ATinyCoarseSliceRunsThroughSphBatchAndTheReport) {
   ASSERT_FALSE(md.empty()) << slurp(d / "report.txt");
   for (const char* img : {"campaign_beta_max.png", "campaign_beta_t.png", "campaign_theta.png",
                           "campaign_convergence.png", "campaign_crown_radius.png", "campaign_splash_onset.png",
-                          "campaign_crown_height.png", "campaign_secondary.png"}) {
+                          "campaign_crown_height.png", "campaign_secondary.png", "campaign_regime_map.png"}) {
     EXPECT_TRUE(fs::exists(d / "docs" / "img" / img)) << img;
     EXPECT_GT(fs::file_size(d / "docs" / "img" / img), 1000u) << img;
     EXPECT_TRUE(contains(md, std::string("img/") + img)) << img;
@@ -188,6 +194,11 @@ TEST(CampaignReport, ATinyCoarseSliceRunsThroughSphBatchAndTheReport) {
   EXPECT_EQ(resultOf(t, "β_max vs Laan", "24"), "not run");
   EXPECT_EQ(resultOf(t, "crown radius exponent", "32"), "not run");
   EXPECT_EQ(resultOf(t, "β_max change", "24/32"), "not run");
+  // Section 9: the slice has no surface tension, so nothing to fit; the map of the reference
+  // models is still drawn and the page says why there is no fit.
+  EXPECT_TRUE(contains(md, "## 9. The impact model fitted on the campaign")) << md;
+  EXPECT_TRUE(contains(md, "The fit did not run: no level has a usable row")) << md;
+  EXPECT_EQ(resultOf(t, "impact model fitted on the campaign", "–"), "not run");
 }
 
 TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
@@ -256,6 +267,130 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
       EXPECT_NE(r[4], "pass") << r[0] << " at " << r[2];
     }
   }
+}
+
+/// A markdown table row's cells (without the outer pipes), trimmed.
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, '|')) {
+    const auto a = c.find_first_not_of(' '), b = c.find_last_not_of(' ');
+    out.push_back(a == std::string::npos ? "" : c.substr(a, b - a + 1));
+  }
+  if (!out.empty()) out.erase(out.begin());  // before the first pipe
+  return out;
+}
+
+/// printf("%.3g") of x, as the report writes its numbers.
+std::string g3(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+
+TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped) {
+  const fs::path d = workDir("model");
+  // 13 usable rows: dry water 1-4 m/s (1 m/s deposits), dry 85 % glycerol (deposits), water
+  // at 2 m/s at two contact angles, water films of δ = 0.1 at five We (splash above K = 2400);
+  // one pending and one refused case that the fit must not see.
+  auto dry = [](const std::string& name, double u, double factor, const char* regime) {
+    json c = dryCase(name, u, factor, 0.5);
+    c["regime"] = regime;
+    c["N_s"] = std::string(regime) == "splash" ? 4.0 * u : 0.0;
+    c["splashed_mass_fraction"] = std::string(regime) == "splash" ? 0.05 * u : 0.0;
+    // sph-batch writes the contact-line diameter beside β (impact-fit reads t_star with D_base).
+    json base = json::array();
+    for (const auto& b : c["time_series"]["beta"]) base.push_back(b.get<double>() * c["D0"].get<double>());
+    c["time_series"]["D_base"] = base;
+    return c;
+  };
+  json cases = json::array({dry("dry_U1", 1.0, 1.05, "deposition"), dry("dry_U2", 2.0, 1.02, "splash"),
+                            dry("dry_U3", 3.0, 0.97, "splash"), dry("dry_U4", 4.0, 0.95, "splash")});
+  for (double theta : {60.0, 120.0}) {
+    json c = dry("dry_theta" + std::to_string(int(theta)), 2.0, theta < 90 ? 1.08 : 0.92, "splash");
+    c["theta_deg"] = theta;
+    c["beta_laan"] = nullptr;
+    cases.push_back(c);
+  }
+  for (double u : {2.0, 4.0}) {
+    json c = dry("dry_U" + std::to_string(int(u)) + "_glycerol-85", u, 0.7, "deposition");
+    c["liquid"] = "glycerol-85";
+    c["rho"] = 1220.0;
+    c["mu"] = 0.109;
+    c["sigma"] = 0.066;
+    c["D"] = c["D0"] = 2.45e-3;
+    for (const char* k : {"We", "Re", "Oh", "beta_laan"}) c[k] = nullptr;
+    cases.push_back(c);
+  }
+  for (double we : {150.0, 200.0, 230.0, 300.0, 400.0}) {
+    json c = wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, 2400);
+    c["N_s"] = c["N_s_counted"];
+    cases.push_back(c);
+  }
+  json pending = dryCase("dry_U5", 5.0, 1.0, 0.5);
+  pending["status"] = "pending";
+  cases.push_back(pending);
+  writeTable(d / "res16", cases);
+  ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  ASSERT_TRUE(contains(md, "## 9. The impact model fitted on the campaign")) << md;
+
+  // The model file, with its side folder, where --models pointed.
+  const fs::path model = d / "docs" / "models" / "dropwall_fit_campaign_res16.json";
+  ASSERT_TRUE(fs::exists(model)) << md;
+  const fs::path side = d / "docs" / "models" / "dropwall_fit_campaign_res16";
+  for (const char* f : {"report.txt", "points.csv", "outcomes.json", "regime_map.png", "fit_beta_max.png"})
+    EXPECT_TRUE(fs::exists(side / f)) << f;
+  const json spec = json::parse(slurp(model));
+
+  // The hold-out rule, independently: usable rows sorted by (dry first, K = We Oh^-0.4, name),
+  // m = ceil(n/5) at positions floor((j + 1/2) n/m).
+  std::vector<std::tuple<bool, double, std::string>> order;
+  for (const auto& c : cases) {
+    if (c["status"] != "ok") continue;
+    const double rho = c["rho"], mu = c["mu"], sigma = c["sigma"], d0 = c["D0"], u = c["U"];
+    const double we = rho * u * u * d0 / sigma, oh = mu / std::sqrt(rho * sigma * d0);
+    order.emplace_back(c["h_f"].get<double>() > 0, we * std::pow(oh, -0.4), c["case"].get<std::string>());
+  }
+  std::sort(order.begin(), order.end());
+  const std::size_t n = order.size(), m = (n + 4) / 5;
+  ASSERT_EQ(n, 13u);
+  std::vector<std::string> expected;
+  for (std::size_t j = 0; j < m; ++j) expected.push_back(std::get<2>(order[(2 * j + 1) * n / (2 * m)]));
+  const auto held = spec["provenance"]["fit"]["hold_out"].get<std::vector<std::string>>();
+  EXPECT_EQ(held, expected);
+  EXPECT_GE(5 * held.size(), n);  // at least a fifth
+  EXPECT_TRUE(contains(md, "**" + std::to_string(n) + " usable cases, " + std::to_string(n - m) + " fitted, " +
+                               std::to_string(m) + " held out**"))
+      << md;
+  for (const auto& h : held) EXPECT_TRUE(contains(caseLine(md, "### The held-out cases", h), "| " + h + " |")) << h;
+
+  // The held-out errors on the page are impact-fit's (fit_quality.held_out of the model file).
+  const json& ho = spec["fit_quality"]["held_out"];
+  ASSERT_TRUE(ho["outputs"].contains("beta_max")) << ho.dump();
+  const auto row = cells(caseLine(md, "### Held-out errors per output", "beta_max"));
+  ASSERT_GE(row.size(), 5u) << caseLine(md, "### Held-out errors per output", "beta_max");
+  EXPECT_EQ(row[1], std::to_string(ho["outputs"]["beta_max"]["n"].get<int>()));
+  EXPECT_EQ(row[2], g3(ho["outputs"]["beta_max"]["rms"].get<double>()));
+  EXPECT_EQ(row[3], g3(ho["outputs"]["beta_max"]["max_abs"].get<double>()));
+  // And the confusion matrix: its trace over its sum.
+  int right = 0, total = 0;
+  const auto mat = ho["regime_confusion"]["matrix"].get<std::vector<std::vector<int>>>();
+  for (std::size_t i = 0; i < mat.size(); ++i)
+    for (std::size_t j = 0; j < mat[i].size(); ++j) {
+      total += mat[i][j];
+      if (i == j) right += mat[i][j];
+    }
+  EXPECT_EQ(total, static_cast<int>(m));
+  EXPECT_TRUE(contains(md, std::to_string(right) + " of " + std::to_string(total) + " held-out cases in the SPH regime"))
+      << md;
+  const auto t = targets(d / "docs");
+  EXPECT_EQ(resultOf(t, "impact model: held-out regimes", "16"), "reported");
+  // The regime map, on the page and as a file.
+  EXPECT_TRUE(contains(md, "img/campaign_regime_map.png"));
+  ASSERT_TRUE(fs::exists(d / "docs" / "img" / "campaign_regime_map.png"));
+  EXPECT_GT(fs::file_size(d / "docs" / "img" / "campaign_regime_map.png"), 20000u);
 }
 
 TEST(CampaignReport, CorrelationsThatDisagreeWithTheSolversStopTheReport) {
