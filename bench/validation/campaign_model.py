@@ -59,6 +59,13 @@ def _fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
+def _pct(x):
+    """A fraction as a percentage: two significant digits below 10 %, whole percent above."""
+    if not math.isfinite(x):
+        return "–"
+    return f"{100 * x:.2g} %" if abs(x) < 0.1 else f"{100 * x:.0f} %"
+
+
 def _num(v):
     try:
         return float(v)
@@ -78,17 +85,38 @@ def k_cossali(c):
 
 
 def hold_out(cases):
-    """The held-out cases: the n usable cases sorted by (dry before wet, K = We Oh^-0.4, name),
-    m = ceil(n/5) of them at positions floor((j + 1/2) n/m), j = 0..m-1 -- evenly spread over
-    the dry and wet walls and over K within each. Deterministic: the same rows give the same
-    list whatever order the table has."""
-    order = sorted(cases, key=lambda c: (c.wet, k_cossali(c), c.name))
+    """The held-out cases, a fixed rule: m = ceil(n/5) of the n usable cases, spread over the
+    groups (wall: dry or wet) x (SPH regime) -- one to each of the m largest groups when there
+    are more groups than m, else one to each and the rest by D'Hondt on the group sizes; a group
+    keeps at least one case for the fit (groups of one case are never held out of). Within a
+    group sorted by (K = We Oh^-0.4, name), its m_g cases sit at positions floor((j + 1/2) n_g/m_g).
+    Ties go to the group that sorts first by (dry before wet, regime name). Deterministic: the
+    same rows give the same list whatever order the table has. Returns (held, all sorted)."""
+    key = lambda c: (c.wet, k_cossali(c), c.name)  # noqa: E731
+    order = sorted(cases, key=key)
     n = len(order)
     if n < 2:
         return [], order
     m = -(-n // HOLD_OUT_FRACTION)
-    picks = {int(math.floor((j + 0.5) * n / m)) for j in range(m)}
-    return [order[i] for i in sorted(picks)], order
+    groups = {}
+    for c in order:
+        groups.setdefault((c.wet, c["regime"] or ""), []).append(c)
+    names = sorted(groups)
+    open_ = [g for g in names if len(groups[g]) >= 2] or names
+    cap = {g: max(len(groups[g]) - 1, 1) for g in names}
+    alloc = {g: 0 for g in names}
+    by_size = sorted(open_, key=lambda g: (-len(groups[g]), names.index(g)))
+    for g in by_size[:m]:
+        alloc[g] = 1
+    while sum(alloc.values()) < m:
+        free = [g for g in open_ if alloc[g] < cap[g]] or [g for g in names if alloc[g] < len(groups[g])]
+        g = max(free, key=lambda g: (len(groups[g]) / (alloc[g] + 1), -names.index(g)))
+        alloc[g] += 1
+    held = []
+    for g in names:
+        cs, mg = groups[g], alloc[g]
+        held += [cs[int(math.floor((j + 0.5) * len(cs) / mg))] for j in range(mg)]
+    return sorted(held, key=key), order
 
 
 def choose_level(report):
@@ -236,9 +264,13 @@ class ModelSection:
               f"[{shown_model(self.model_path)}]({model_link}); its fit report, the points, the parity plots and "
               f"the table it was fitted on (a byte copy, sha256 {tab['sha256'][:12]}…) are in "
               f"[{shown_model(self.side)}/]({side_link}).", "",
-              "Hold-out rule (fixed, in `bench/validation/campaign_model.py`): the usable cases sorted by (dry "
-              "before wet, K = We Oh^−0.4, name); m = ⌈n/5⌉ of them at positions ⌊(j + ½) n/m⌋, j = 0…m−1, so "
-              "they spread over both walls and over K. Held out: " +
+              "Hold-out rule (fixed, `hold_out()` in `bench/validation/campaign_model.py`): m = ⌈n/5⌉ cases, "
+              "spread over the groups wall (dry/wet) × SPH regime — one to each of the m largest groups, or one "
+              "to each group and the rest in proportion to the group sizes (D'Hondt) — never the last case of a "
+              "group; within a group (sorted by K = We Oh^−0.4, then name) its m_g cases sit at positions "
+              "⌊(j + ½) n_g/m_g⌋. Groups here: " +
+              ", ".join(f"{'wet' if w else 'dry'}/{r} {sum(1 for c in self.cases if (c.wet, c['regime']) == (w, r))}"
+                        for w, r in sorted({(c.wet, c["regime"]) for c in self.cases})) + ". Held out: " +
               (", ".join(f"`{c.name}`" for c in held) or "none (fewer than 2 cases)") + ".", ""]
         ho = q.get("held_out")
         if not ho:
@@ -256,8 +288,8 @@ class ModelSection:
         for name in sorted(outs):
             s, t = outs[name], tr.get(name, {})
             md.append(f"| {name} | {s['n']} | {_fmt(s['rms'])} | {_fmt(s['max_abs'])} | "
-                      f"{_fmt(100 * s['rms_relative'], 2)} % | {t.get('n', 0)} | {_fmt(t.get('rms'))} | "
-                      f"{_fmt(100 / math.sqrt(2 * s['n']), 2)} % |")
+                      f"{_pct(s['rms_relative'])} | {t.get('n', 0)} | {_fmt(t.get('rms'))} | "
+                      f"{_pct(1 / math.sqrt(2 * s['n']))} |")
         if not outs:
             md.append("| (no output measured on the held-out rows) | 0 | – | – | – | – | – | – |")
         md += [""]

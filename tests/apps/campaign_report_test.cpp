@@ -13,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -344,20 +343,16 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
     EXPECT_TRUE(fs::exists(side / f)) << f;
   const json spec = json::parse(slurp(model));
 
-  // The hold-out rule, independently: usable rows sorted by (dry first, K = We Oh^-0.4, name),
-  // m = ceil(n/5) at positions floor((j + 1/2) n/m).
-  std::vector<std::tuple<bool, double, std::string>> order;
-  for (const auto& c : cases) {
-    if (c["status"] != "ok") continue;
-    const double rho = c["rho"], mu = c["mu"], sigma = c["sigma"], d0 = c["D0"], u = c["U"];
-    const double we = rho * u * u * d0 / sigma, oh = mu / std::sqrt(rho * sigma * d0);
-    order.emplace_back(c["h_f"].get<double>() > 0, we * std::pow(oh, -0.4), c["case"].get<std::string>());
-  }
-  std::sort(order.begin(), order.end());
-  const std::size_t n = order.size(), m = (n + 4) / 5;
+  // The hold-out rule (campaign_model.py hold_out()) worked by hand on these rows: n = 13,
+  // m = ceil(13/5) = 3; groups (wall, SPH regime): dry/splash 5 (U2, θ120, θ60 at K 1189, U3,
+  // U4), dry/deposition 3 (U1 K 297, glycerol 2 m/s K 318, 4 m/s K 1277), wet/splash 3
+  // (We 230, 300, 400), wet/crown 2; more groups than m: one each to the 3 largest, at
+  // position floor(n_g/2) of each: θ60, glycerol 2 m/s, We 300.
+  std::size_t n = 0;
+  for (const auto& c : cases) n += c["status"] == "ok";
   ASSERT_EQ(n, 13u);
-  std::vector<std::string> expected;
-  for (std::size_t j = 0; j < m; ++j) expected.push_back(std::get<2>(order[(2 * j + 1) * n / (2 * m)]));
+  const std::size_t m = (n + 4) / 5;
+  const std::vector<std::string> expected{"dry_U2_glycerol-85", "dry_theta60", "wet_water_We300"};
   const auto held = spec["provenance"]["fit"]["hold_out"].get<std::vector<std::string>>();
   EXPECT_EQ(held, expected);
   EXPECT_GE(5 * held.size(), n);  // at least a fifth

@@ -4,6 +4,8 @@
 // happens, say why (naming the coefficient, its value and the allowed range), and never throw.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -129,6 +131,48 @@ TEST(RealTableFit, CommittedTwoDimensionalModelLoadsAndPassesItsCheckPoints) {
   // Its provenance names the committed table by hash: a refit of that table gives it again.
   const auto p = nlohmann::json::parse(spec.provenanceJson);
   EXPECT_EQ(p["tables"][0]["sha256"], io::readOutcomeTable(kTable).sha256);
+}
+
+// The model fitted on the validation campaign (bench/validation/campaign_model.py, run by
+// bench/validation/run_campaign.sh): its check points, its held-out fifth, and that a refit of
+// the table it names (a byte copy beside it) with the hold-out list it records gives it again
+// (to 1e-6: another build may round the Levenberg–Marquardt steps differently).
+TEST(RealTableFit, CommittedCampaignModelPassesItsCheckPointsHoldsOutAFifthAndRefitsToItself) {
+  const std::string root = IM_PROJECT_SOURCE_DIR;
+  const std::string path = root + "/data/models/dropwall_fit_campaign_res16.json";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  const ModelSpec spec = io::readModelFile(path);
+  EXPECT_EQ(spec.family, "dropwall-fit");
+  EXPECT_GE(spec.checkPoints.size(), 10u);
+  EXPECT_NO_THROW(verifyCheckPoints(*makeModel(spec)));
+  EXPECT_NE(spec.description.find("3-D"), std::string::npos);
+
+  const auto prov = nlohmann::json::parse(spec.provenanceJson);
+  const std::string table = root + "/" + prov["tables"][0]["path"].get<std::string>();
+  ASSERT_TRUE(std::filesystem::exists(table)) << table;
+  const io::OutcomeTable t = io::readOutcomeTable(table);
+  EXPECT_EQ(prov["tables"][0]["sha256"], t.sha256);
+  const auto holdOut = prov["fit"]["hold_out"].get<std::vector<std::string>>();
+  EXPECT_GE(5 * holdOut.size(), t.rows.size()) << "fewer than a fifth of " << t.rows.size() << " rows held out";
+  for (const auto& id : holdOut)
+    EXPECT_TRUE(std::any_of(t.rows.begin(), t.rows.end(), [&](const auto& r) { return r.caseId == id; })) << id;
+  // The held-out block counts exactly the held-out cases.
+  const auto q = nlohmann::json::parse(spec.fitQualityJson);
+  ASSERT_TRUE(q.contains("held_out"));
+  EXPECT_EQ(q["held_out"]["method"], "hold-out list");
+  int total = 0;
+  for (const auto& row : q["held_out"]["regime_confusion"]["matrix"])
+    for (const auto& x : row) total += x.get<int>();
+  EXPECT_EQ(total, static_cast<int>(holdOut.size()));
+
+  fit::FitOptions o;
+  o.folds = 0;
+  o.holdOut = holdOut;
+  const fit::FitResult refit = fit::fitDropwallModel({t}, o);
+  for (const auto& [name, sub] : spec.submodels)
+    for (const auto& c : sub.coefficients)
+      EXPECT_NEAR(refit.spec.sub(name).at(c.name), c.value, 1e-6 * std::max(1.0, std::abs(c.value)))
+          << name << "." << c.name;
 }
 
 }  // namespace
