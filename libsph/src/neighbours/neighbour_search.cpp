@@ -42,6 +42,36 @@ void sortIndices(std::uint32_t* v, std::size_t n, int bytes) {
   if (src != v) std::copy(src, src + n, v);
 }
 
+// Builds `list` for rows [0, n), appendRow(i, out) appending the candidates of row i to out.
+// One pass per row: rows are made in chunks of 512, in parallel, each chunk into its own
+// buffer of `chunkRows`, then copied into place once the offsets are known.
+template <class AppendRow>
+void assembleRows(std::size_t n, std::vector<std::vector<std::uint32_t>>& chunkRows, NeighbourList& list,
+                  AppendRow&& appendRow) {
+  constexpr std::size_t kChunk = 512;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  if (chunkRows.size() < chunks) chunkRows.resize(chunks);
+  list.offsets.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t k = 0; k < chunks; ++k) {
+    std::vector<std::uint32_t>& rows = chunkRows[k];
+    rows.clear();
+    const std::size_t end = std::min(n, (k + 1) * kChunk);
+    for (std::size_t i = k * kChunk; i < end; ++i) {
+      const std::size_t before = rows.size();
+      appendRow(i, rows);
+      list.offsets[i + 1] = rows.size() - before;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) list.offsets[i + 1] += list.offsets[i];
+  list.indices.resize(list.offsets[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < chunks; ++k) {
+    const std::vector<std::uint32_t>& rows = chunkRows[k];
+    std::copy(rows.begin(), rows.end(), list.indices.begin() + static_cast<std::ptrdiff_t>(list.offsets[k * kChunk]));
+  }
+}
+
 }  // namespace
 
 NeighbourSearch::NeighbourSearch(const Domain& domain, Real cutoff, Real skin)
@@ -254,30 +284,7 @@ void NeighbourSearch::build(std::span<const Vec3> x) {
     sortIndices(out.data() + first, out.size() - first, indexBytes);
   };
 
-  // One scan per particle: rows are built in chunks, each into its own buffer, then copied
-  // into place once the offsets are known.
-  constexpr std::size_t kChunk = 512;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  if (m_chunkRows.size() < chunks) m_chunkRows.resize(chunks);
-  m_list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t k = 0; k < chunks; ++k) {
-    std::vector<std::uint32_t>& rows = m_chunkRows[k];
-    rows.clear();
-    const std::size_t end = std::min(n, (k + 1) * kChunk);
-    for (std::size_t i = k * kChunk; i < end; ++i) {
-      const std::size_t before = rows.size();
-      scan(i, rows);
-      m_list.offsets[i + 1] = rows.size() - before;
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) m_list.offsets[i + 1] += m_list.offsets[i];
-  m_list.indices.resize(m_list.offsets[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < chunks; ++k) {
-    const std::vector<std::uint32_t>& rows = m_chunkRows[k];
-    std::copy(rows.begin(), rows.end(), m_list.indices.begin() + static_cast<std::ptrdiff_t>(m_list.offsets[k * kChunk]));
-  }
+  assembleRows(n, m_chunkRows, m_list, scan);
   if (m_innerCutoff > 0.0) buildInner(x);
   ++m_rebuilds;
 }
@@ -289,43 +296,25 @@ void NeighbourSearch::buildInner(std::span<const Vec3> x) {
   const std::size_t oneSided = m_oneSidedFrom;
   // One-sided rows already at or inside the inner reach are copied as they are.
   const bool copyOneSided = m_oneSidedCutoff <= m_innerCutoff;
-  constexpr std::size_t kChunk = 512;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  if (m_chunkRows.size() < chunks) m_chunkRows.resize(chunks);
-  m_inner.offsets.assign(n + 1, 0);
   const bool periodic = m_domain.anyPeriodic();
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t k = 0; k < chunks; ++k) {
-    std::vector<std::uint32_t>& rows = m_chunkRows[k];
-    rows.clear();
-    const std::size_t end = std::min(n, (k + 1) * kChunk);
-    for (std::size_t i = k * kChunk; i < end; ++i) {
-      const auto row = m_list.of(i);
-      const std::size_t at = rows.size();
-      if (i >= oneSided && copyOneSided) {
-        rows.insert(rows.end(), row.begin(), row.end());
-      } else {
-        rows.resize(at + row.size());
-        std::uint32_t* dst = rows.data() + at;
-        std::size_t kept = 0;
-        const Vec3 xi = x[i];
-        for (const std::uint32_t j : row) {
-          const Real d2 = periodic ? m_domain.separation(xi, x[j]).squaredNorm() : (xi - x[j]).squaredNorm();
-          dst[kept] = j;
-          kept += static_cast<std::size_t>(d2 < reach2);
-        }
-        rows.resize(at + kept);
-      }
-      m_inner.offsets[i + 1] = rows.size() - at;
+  assembleRows(n, m_chunkRows, m_inner, [&](std::size_t i, std::vector<std::uint32_t>& rows) {
+    const auto row = m_list.of(i);
+    if (i >= oneSided && copyOneSided) {
+      rows.insert(rows.end(), row.begin(), row.end());
+      return;
     }
-  }
-  for (std::size_t i = 0; i < n; ++i) m_inner.offsets[i + 1] += m_inner.offsets[i];
-  m_inner.indices.resize(m_inner.offsets[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < chunks; ++k) {
-    const std::vector<std::uint32_t>& rows = m_chunkRows[k];
-    std::copy(rows.begin(), rows.end(), m_inner.indices.begin() + static_cast<std::ptrdiff_t>(m_inner.offsets[k * kChunk]));
-  }
+    const std::size_t at = rows.size();
+    rows.resize(at + row.size());
+    std::uint32_t* dst = rows.data() + at;
+    std::size_t kept = 0;
+    const Vec3 xi = x[i];
+    for (const std::uint32_t j : row) {
+      const Real d2 = periodic ? m_domain.separation(xi, x[j]).squaredNorm() : (xi - x[j]).squaredNorm();
+      dst[kept] = j;
+      kept += static_cast<std::size_t>(d2 < reach2);
+    }
+    rows.resize(at + kept);
+  });
 }
 
 Real NeighbourSearch::meanCandidates() const {
