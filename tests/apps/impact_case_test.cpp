@@ -169,6 +169,23 @@ TEST(ImpactCase, MirrorSymmetrySimulatesTheQuarterBetweenPlanesAtZeroAndTheHalfW
   EXPECT_EQ(init.particles.wallCount(), c.wallParticles);
   // A quarter of the drop: the lattice sphere has no particle on a plane.
   EXPECT_EQ(4 * c.simulatedDropParticles, c.dropParticles);
+  // The builder lays the whole drop before the fluid behind the planes is removed, so the
+  // domain must hold it at every resolution (at D/Δx = 24 the radius, 12 Δx, passes the
+  // ghost depth, 10.2 Δx: the campaign's level 24 was refused until the domain grew).
+  for (const double resolution : {24.0, 32.0}) {
+    ImpactSpec fine = s;
+    fine.resolution = resolution;
+    const sph::ImpactCase f = sph::buildImpactCase(fine);
+    const sph::InitialState laid = sph::initialStateFromGeometry(f.config);
+    std::size_t owned = 0;
+    for (std::size_t i = 0; i < laid.particles.fluidCount(); ++i) {
+      owned += laid.particles.block()[i] == 0 && laid.particles.x()[i].x() > 0.0 && laid.particles.x()[i].y() > 0.0;
+    }
+    EXPECT_EQ(owned, f.simulatedDropParticles) << "D/dx = " << resolution;
+    if (resolution == 24.0) {
+      EXPECT_NO_THROW(sph::Simulation sim(f.config));
+    }
+  }
   // An oblique impact keeps the plane that contains its velocity (y = 0) only.
   s.impactAngle = sph::kPi / 6;
   EXPECT_EQ(sph::buildImpactCase(s).mirrorAxes, (std::vector<int>{1}));

@@ -210,7 +210,10 @@ ImpactCase buildImpactCase(const ImpactSpec& spec) {
   domain.max = Vec3::Zero();
   for (int a = 0; a < vertical; ++a) {
     if (mirrored(a)) {
-      domain.min[a] = -ghostDepth;
+      // The lattice is laid whole and the fluid behind the planes removed afterwards
+      // (Simulation), so the domain holds the whole drop as well as the ghost layer: at
+      // D/Δx ≥ 24 the drop's radius exceeds the ghost depth 2 H + skin = 10.2 Δx.
+      domain.min[a] = -std::max(ghostDepth, std::ceil(radius / dx) * dx + dx);
       domain.max[a] = c.halfWidth + ghostDepth;
       cfg.geometry.symmetryPlanes.push_back({a, 0.0, +1});
       cfg.geometry.symmetryPlanes.push_back({a, c.halfWidth, -1});
