@@ -418,10 +418,25 @@ class ModelSection:
                   ") is where its rows lie, not where it has been shown to hold.")
         return md + [""]
 
+    def _model_target_row(self, name, devs, tol, where, submodel, kept):
+        """One §5 row: the worst relative deviation of (deviation, abscissa) pairs against ±tol,
+        or "not fitted" when the submodel kept its reference; added to the tally, returned as
+        the markdown row."""
+        worst = max(devs, key=lambda d: abs(d[0]))
+        if not (submodel or {}).get("fitted", True):
+            v = self.Verdict("not fitted", kept, short_note(submodel))
+        else:
+            v = self.Verdict("pass" if abs(worst[0]) <= tol else "FAIL",
+                             f"worst {100 * worst[0]:+.1f} % at " + where.format(worst[1]),
+                             "" if abs(worst[0]) <= tol else f"misses ±{100 * tol:.0f} % by "
+                             f"{100 * (abs(worst[0]) - tol):.1f} points")
+        self.r.add(name, f"±{100 * tol:.0f} %", self.level, v)
+        return f"| {name} | ±{100 * tol:.0f} % | {v.measured} | {v.result}" + (f" ({v.note})" if v.note else "") + " |"
+
     def targets_part(self):
         """validation.md §5: the fitted model's β_max and wet splash threshold against §3 and §4
         with the same tolerances (the model evaluated through impact-eval)."""
-        L, c = self.level, self.corr
+        c = self.corr
         subs = self.spec["fit_quality"].get("submodels", {})
         w = WATER
         md = ["### The fitted model against §3 and §4", "",
@@ -433,36 +448,16 @@ class ModelSection:
                      sigma=w["sigma"], h_f=0.0) for x in wes]
         res = self.evaluate(str(self.model_path), rows)
         devs = [(_num(r["beta_max"]) / c["laan"](_num(r["We"]), _num(r["Re"])) - 1, _num(r["We"])) for r in res]
-        worst = max(devs, key=lambda d: abs(d[0]))
-        tol = c["beta_tol"]
-        if not subs.get("beta_max", {}).get("fitted", True):
-            v = self.Verdict("not fitted", "Laan's A kept", short_note(subs["beta_max"]))
-        else:
-            v = self.Verdict("pass" if abs(worst[0]) <= tol else "FAIL",
-                             f"worst {100 * worst[0]:+.1f} % at We = {worst[1]:.0f}",
-                             "" if abs(worst[0]) <= tol else f"misses ±{100 * tol:.0f} % by "
-                             f"{100 * (abs(worst[0]) - tol):.1f} points")
-        name = f"fitted model β_max vs Laan (water, We {c['beta_we_range'][0]:g}–{c['beta_we_range'][1]:g})"
-        self.r.add(name, f"±{100 * tol:.0f} %", L, v)
-        md.append(f"| {name} | ±{100 * tol:.0f} % | {v.measured} | {v.result}" + (f" ({v.note})" if v.note else "")
-                  + " |")
+        md.append(self._model_target_row(
+            f"fitted model β_max vs Laan (water, We {c['beta_we_range'][0]:g}–{c['beta_we_range'][1]:g})",
+            devs, c["beta_tol"], "We = {:.0f}", subs.get("beta_max"), "Laan's A kept"))
         deltas = [0.1, 0.2, 0.3, 0.5]
         rows = [dict(D0=w["D"], U=3.0, rho=w["rho"], mu=w["mu"], sigma=w["sigma"], h_f=dl * w["D"]) for dl in deltas]
         res = self.evaluate(str(self.model_path), rows)
         devs = [(_num(r["threshold"]) / c["cossali"](dl) - 1, dl) for r, dl in zip(res, deltas)]
-        worst = max(devs, key=lambda d: abs(d[0]))
-        tol = c["cossali_tol"]
-        if not subs.get("splash_threshold_wet", {}).get("fitted", True):
-            v = self.Verdict("not fitted", "Cossali's K_c kept", short_note(subs["splash_threshold_wet"]))
-        else:
-            v = self.Verdict("pass" if abs(worst[0]) <= tol else "FAIL",
-                             f"worst {100 * worst[0]:+.1f} % at δ = {worst[1]:g}",
-                             "" if abs(worst[0]) <= tol else f"misses ±{100 * tol:.0f} % by "
-                             f"{100 * (abs(worst[0]) - tol):.1f} points")
-        name = "fitted model wet splash threshold K_c(δ) vs Cossali (δ 0.1–0.5)"
-        self.r.add(name, f"±{100 * tol:.0f} %", L, v)
-        md.append(f"| {name} | ±{100 * tol:.0f} % | {v.measured} | {v.result}" + (f" ({v.note})" if v.note else "")
-                  + " |")
+        md.append(self._model_target_row("fitted model wet splash threshold K_c(δ) vs Cossali (δ 0.1–0.5)", devs,
+                                         c["cossali_tol"], "δ = {:g}", subs.get("splash_threshold_wet"),
+                                         "Cossali's K_c kept"))
         return md + [""]
 
     # -- regime maps ----------------------------------------------------------------------------
@@ -482,7 +477,7 @@ class ModelSection:
             pts = [c for c in cases if c.wet and c["liquid"] == liq]
             out.append((f"wet wall: {liq}, D = {1e3 * props['D']:g} mm" + (f" (SPH D/Δx = {L})" if L else ""),
                         "wet", props, pts))
-        out.append((f"dry wall (h_f = 0), We–Oh" + (f" (SPH D/Δx = {L})" if L else ""), "dry", dict(WATER),
+        out.append(("dry wall (h_f = 0), We–Oh" + (f" (SPH D/Δx = {L})" if L else ""), "dry", dict(WATER),
                     [c for c in cases if not c.wet]))
         return out
 
@@ -612,7 +607,7 @@ def threshold_label(model, res, kind, nx, ny, y):
         return crit.get(res["criterion"][k], res["criterion"][k]), _num(res["threshold"][k])
 
     if kind == "dry":
-        (c0, t0), (c1, t1) = at(0), at(ny - 1)
+        (c0, t0), (_, t1) = at(0), at(ny - 1)
         if abs(t0 - t1) <= 1e-9 * max(abs(t0), 1):
             return f"{c0} > {_fmt(t0)}"
         return f"{c0} > {_fmt(t0)} (Oh {_fmt(y[0])}) … {_fmt(t1)} (Oh {_fmt(y[-1])})"

@@ -1077,7 +1077,8 @@ class Report:
               "| D/Δx | table | cases | ok | not run | failed |", "| --- | --- | --- | --- | --- | --- |"]
         for L in self.levels:
             cs = self.by_level[L]
-            folder = next((shown(f) for f, present, n in self.folders if present and any(c.level == L for c in cs)), "–")
+            # the table the level's rows came from (each case keeps its folder)
+            folder = ", ".join(sorted({shown(pathlib.Path(c.folder)) for c in cs})) or "–"
             md.append(f"| {L} | {folder if cs else 'not run'} | {len(cs)} | {sum(c.ok for c in cs)} | "
                       f"{sum(c.status == 'pending' for c in cs)} | {sum(c.status not in ('ok', 'pending') for c in cs)} |")
         failed = [c for c in self.cases if c.status not in ("ok", "pending")]
