@@ -1,6 +1,6 @@
 // Capillarity checks of the calibrated pair force at several resolutions (issue 3,
-// docs/validation.md §2): the sessile-drop angle for each requested θ, started from 90° (the
-// calibration was measured from 60° and 120° starts), and the square patch relaxing to a
+// docs/validation.md §2): the sessile-drop angle for each requested θ, started from another
+// angle than the calibration's (sessileAngle()), and the square patch relaxing to a
 // circle. One CSV row per run, appended as each finishes, so an interrupted run resumes.
 //
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d.csv
@@ -19,19 +19,28 @@
 #include <string>
 #include <vector>
 
+#include "liquid_states.hpp"
 #include "resumable_csv.hpp"
 #include "sph/simulation/standard_cases.hpp"
 #include "sph/simulation/validation_checks.hpp"
 
 namespace {
 
-double sessileAngle(int across, double targetDeg, bool threeD) {
+double sessileAngle(int across, double targetDeg, bool threeD, sph::bench::LiquidStates& states) {
   const double target = targetDeg * sph::kPi / 180.0;
-  const sph::CaseConfig config = threeD ? sph::cases::sessileDrop3D(across, sph::kPi / 2, std::nullopt, target)
-                                        : sph::cases::sessileDrop2D(across, sph::kPi / 2, std::nullopt, target);
+  // The start differs from the calibration's, so the check tests it rather than replaying it:
+  // the calibration was measured from 60° and 120° starts (3-D, λ ≤ 0.15: 120° and 150°, since
+  // a hemisphere pulls itself off so weak a wall), the check starts from 90° (3-D, 150°:
+  // from 135°).
+  const double start = threeD && targetDeg >= 150.0 ? 135.0 : 90.0;
+  const sph::CaseConfig config =
+      threeD ? sph::cases::sessileDrop3D(across, start * sph::kPi / 180.0, std::nullopt, target)
+             : sph::cases::sessileDrop2D(across, start * sph::kPi / 180.0, std::nullopt, target);
   sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
   const double band = 2.0 * config.numerics.spacing;  // as the wetting calibration measured it
+  int sample = 0;
   return sph::checks::timeAverage(sim, threeD ? 10.0 : 12.0, 0.2, 5, [&](const sph::Simulation& s) {
+           states.add(++sample, s);
            return threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
                          : sph::checks::sessileContactAngle2D(s, 0.0, band);
          }) * 180.0 / sph::kPi;
@@ -73,7 +82,8 @@ int main(int argc, char** argv) {
       if (table.done(key)) continue;
       std::printf("sessile drop, theta = %d deg, R/dx = %d ...\n", target, across);
       std::fflush(stdout);
-      const double theta = sessileAngle(across, target, threeD);
+      sph::bench::LiquidStates states(csv, key);
+      const double theta = sessileAngle(across, target, threeD, states);
       table.append(key, sph::bench::ResumableCsv::key(theta, 0));
       std::printf("  measured %.1f deg\n", theta);
     }

@@ -1,18 +1,21 @@
 // Wetting calibration of the Tartakovsky–Meakin pair force (issue 3): the static contact
-// angle of a sessile drop for each wall ratio λ = s_lw/s_ll, from two starting shapes
-// (in 2-D a cap at 60° and one at 120°, so contact-line pinning shows as a band; in 3-D,
-// where one run costs ~50× more, a hemisphere). One CSV row per run, appended as each
-// finishes, so an interrupted sweep resumes where it stopped; several processes may share
-// the sweep by each taking a part of the λ list.
+// angle of a sessile drop for each wall ratio λ = s_lw/s_ll, from two starting shapes, a cap
+// at 60° and one at 120°, so contact-line pinning shows as a band (3-D, λ ≤ 0.15: 120° and
+// 150°, since a drop released at 60° on so weak a wall pulls itself off it). One CSV row per run,
+// appended as each finishes, so an interrupted sweep resumes where it stopped; several
+// processes may share the sweep by each taking a part of the λ list. The liquid's positions
+// at the measured instants are saved beside the table (liquid_states.hpp), so
+// sph_sessile_remeasure can recompute the angles when the measure changes.
 // bench/validation/surface_tension_report.py turns the rows into the calibration table.
 //
 //   build/release/bench/validation/sph_wetting_report docs/data/sessile_2d.csv [R/dx]
-//   build/release/bench/validation/sph_wetting_report docs/data/sessile_3d.csv 8 3 [λ,λ,...] [start°]
+//   build/release/bench/validation/sph_wetting_report docs/data/sessile_3d.csv 10 3 [λ,λ,...] [start°]
 //
-// (3-D, λ < 0.1: a hemisphere released on so weak a wall pulls itself off it; start at 120°.)
+// A given start applies to every λ of the list.
 //
-// 3-D runs use the mean 3-D strength factor of docs/data/laplace_3d.csv until the 3-D
-// strength calibration exists (λ is a ratio of strengths, so θ(λ) barely depends on it).
+// 3-D runs use the strength factor 1/0.877 = 1.140, an early mean of docs/data/laplace_3d.csv
+// (the calibrated one is 1.192): λ is a ratio of strengths, so θ(λ) should not depend on it,
+// and the 3-D sessile checks, which run with the calibrated factor, test that it does not.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "liquid_states.hpp"
 #include "resumable_csv.hpp"
 #include "sph/simulation/standard_cases.hpp"
 #include "sph/simulation/validation_checks.hpp"
@@ -29,18 +33,21 @@ int main(int argc, char** argv) {
   const std::string csv = argc > 1 ? argv[1] : "docs/data/sessile_2d.csv";
   const int across = argc > 2 ? std::atoi(argv[2]) : 10;
   const bool threeD = argc > 3 && std::string(argv[3]) == "3";
-  std::vector<double> lambdas{0.05, 0.1, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2, 1.4};
+  std::vector<double> lambdas{0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.75, 0.9, 1.05, 1.2, 1.4};
+  if (threeD) lambdas = {0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 0.9, 1.0, 1.1};
   if (argc > 4) {
     lambdas.clear();
     std::stringstream list(argv[4]);
     for (std::string item; std::getline(list, item, ',');) lambdas.push_back(std::stod(item));
   }
-  const std::vector<int> starts =
-      threeD ? std::vector<int>{argc > 5 ? std::stoi(argv[5]) : 90} : std::vector<int>{60, 120};
+  const auto startsFor = [&](double lambda) {
+    if (argc > 5) return std::vector<int>{std::stoi(argv[5])};
+    return threeD && lambda <= 0.15 + 1e-9 ? std::vector<int>{120, 150} : std::vector<int>{60, 120};
+  };
   const double range = 5.0;
   sph::bench::ResumableCsv table(csv, "range_ratio,r_over_dx,wall_ratio,start,contact_angle_deg,max_speed,steps", 4);
-  for (int start : starts) {
-    for (double lambda : lambdas) {
+  for (double lambda : lambdas) {
+    for (int start : startsFor(lambda)) {
       const std::string key = sph::bench::ResumableCsv::key(range, across, lambda, start);
       if (table.done(key)) continue;
       std::printf("running lambda = %g from %d deg, R/dx = %d ...\n", lambda, start, across);
@@ -48,10 +55,13 @@ int main(int argc, char** argv) {
       const double startAngle = start * sph::kPi / 180.0;
       sph::CaseConfig config = threeD ? sph::cases::sessileDrop3D(across, startAngle, lambda, std::nullopt, range)
                                       : sph::cases::sessileDrop2D(across, startAngle, lambda, std::nullopt, range);
-      if (threeD) config.numerics.surfaceTension.strengthFactorOverride = 1.0 / 0.877;  // laplace_3d.csv, R/dx 8–10
+      if (threeD) config.numerics.surfaceTension.strengthFactorOverride = 1.0 / 0.877;  // see the header
       sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
       const double band = 2.0 * config.numerics.spacing;  // settle 12 capillary times √(ρR³/σ) (3-D: 10)
+      sph::bench::LiquidStates states(csv, key);
+      int sample = 0;
       double theta = sph::checks::timeAverage(sim, threeD ? 10.0 : 12.0, 0.2, 5, [&](const sph::Simulation& s) {
+                             states.add(++sample, s);
                              return threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
                                            : sph::checks::sessileContactAngle2D(s, 0.0, band);
                            }) * 180.0 / sph::kPi;

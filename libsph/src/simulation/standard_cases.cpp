@@ -216,7 +216,10 @@ CaseConfig sessileDrop3D(int particlesAcrossRadius, Real startAngle, std::option
   drop.center = Vec3(0.0, 0.0, std::round(-Rc * ct / dx) * dx);
   drop.cutBelow = 0.0;
   c.geometry.fluid = {drop};
-  const Real halfWidth = 2.1;
+  // The plate holds the foot of the flattest cap calibrated, 30°: contact radius 1.69 R, plus
+  // the pair-force range H beyond it (≤ 0.63 R at R/Δx ≥ 8). Until 2026-12-16 it was 2.1 R,
+  // which a cap below ≈ 45° outgrew (the wetting sweep recorded it as wetted out).
+  const Real halfWidth = 2.6;
   scenario::WallBlock floor;
   floor.shape = scenario::WallShape::Box;
   const Real thickness = wallThickness(c);

@@ -2,9 +2,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <string>
 
 #include "sph/core/error.hpp"
 #include "sph/simulation/standard_cases.hpp"
@@ -180,27 +182,6 @@ Vec3 fluidCentreOfMass(const Simulation& sim) {
 }
 }  // namespace
 
-Real sessileContactAngle2D(const Simulation& sim, Real wallY, Real band) {
-  // The cap's upper outline: the highest particle of every column one Δx wide. A circular
-  // cap is single-valued in x above its equator, so these are surface particles only.
-  const auto& x = sim.particles().x();
-  const Real dx = sim.config().numerics.spacing;
-  std::map<long, Vec3> top;
-  for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) {
-    const long column = std::lround(std::floor(x[i].x() / dx));
-    const auto it = top.find(column);
-    if (it == top.end() || x[i].y() > it->second.y()) top[column] = x[i];
-  }
-  std::vector<Vec3> arc;
-  for (const auto& [column, p] : top) {
-    if (p.y() > wallY + band) arc.push_back(p);
-  }
-  if (arc.size() < 3) throw Error("sessileContactAngle2D: fewer than 3 outline points above the wall band");
-  const CircleFit fit = fitCircle(arc);
-  const Real R = fit.radius + 0.5 * dx;
-  return std::acos(std::clamp(-(fit.centre.y() - wallY) / R, -1.0, 1.0));
-}
-
 SphereFit fitSphere(const std::vector<Vec3>& points) {
   // Kåsa: minimise Σ (|x|² + D·x + F)², linear in (D, F).
   Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
@@ -217,25 +198,107 @@ SphereFit fitSphere(const std::vector<Vec3>& points) {
   return fit;
 }
 
-Real sessileContactAngle3D(const Simulation& sim, Real wallZ, Real band) {
-  // The cap's upper surface: the highest particle of every column Δx × Δx (single-valued in
-  // (x, y) above the equator, so these are surface particles only).
+std::vector<std::size_t> surfaceLayer(const std::vector<Vec3>& x, Real dx) {
+  // Two tests, both on the neighbours within 2 Δx (found through a grid of cells 2 Δx wide):
+  // 1. Their centroid lies more than 0.3 Δx from the particle. In the bulk it lies on it
+  //    (within the disorder of the arrangement); on the outer layer the neighbours fill half a
+  //    ball, whose centroid lies 3r/8 = 0.75 Δx in (2-D: 4r/3π = 0.85 Δx); one layer in,
+  //    ≈ 0.2 Δx.
+  // 2. Nothing lies within Δx of the point 1.5 Δx out along the direction away from that
+  //    centroid. A settled drop is polycrystalline: a particle beside a vacancy or a grain
+  //    boundary passes test 1, but its probe point lands in the liquid beyond the vacancy.
+  //    (Without this test, relaxed 2-D drops read up to 20° too obtuse: a fit pulled in by
+  //    interior particles.)
+  const Real reach = 2.0 * dx, threshold = 0.3 * dx, probeDistance = 1.5 * dx, probeRadius = dx;
+  using Cell = std::array<long, 3>;
+  const auto cellOf = [&](const Vec3& p) {
+    return Cell{std::lround(std::floor(p.x() / reach)), std::lround(std::floor(p.y() / reach)),
+                std::lround(std::floor(p.z() / reach))};
+  };
+  std::map<Cell, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < x.size(); ++i) cells[cellOf(x[i])].push_back(i);
+  // Calls f(j) for every j ≠ skip within `radius` (≤ reach) of p.
+  const auto forNear = [&](const Vec3& p, Real radius, std::size_t skip, const auto& f) {
+    const Cell c = cellOf(p);
+    for (long a = -1; a <= 1; ++a) {
+      for (long b = -1; b <= 1; ++b) {
+        for (long d = -1; d <= 1; ++d) {
+          const auto it = cells.find({c[0] + a, c[1] + b, c[2] + d});
+          if (it == cells.end()) continue;
+          for (const std::size_t j : it->second) {
+            if (j != skip && (x[j] - p).squaredNorm() < radius * radius) f(j);
+          }
+        }
+      }
+    }
+  };
+  std::vector<std::size_t> layer;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    forNear(x[i], reach, i, [&](std::size_t j) {
+      sum += x[j] - x[i];
+      ++count;
+    });
+    if (count == 0) {
+      layer.push_back(i);  // a lone particle is all surface
+      continue;
+    }
+    const Vec3 offset = sum / count;
+    if (offset.norm() <= threshold) continue;
+    bool probeEmpty = true;
+    forNear(x[i] - probeDistance * offset.normalized(), probeRadius, i, [&](std::size_t) { probeEmpty = false; });
+    if (probeEmpty) layer.push_back(i);
+  }
+  return layer;
+}
+
+Real sessileContactAngle(const std::vector<Vec3>& liquid, Real dx, Dimension dimension, Real wallHeight, Real band) {
+  // The cap's surface: its outer layer above the foot, steep sides and (beyond 90°) the
+  // overhang included. Until 2026-12-16 the surface was the highest particle of each column
+  // Δx wide (Δx × Δx in 3-D); wherever a column clips a steep side it holds a particle up to
+  // a spacing inside the surface, and caps laid down on the lattice read low beyond 90°:
+  // 3-D, R = 8 Δx: 116.5°, 140.5°, 160.2° as −4.6°, −9.3°, −15.8°; 2-D, R = 10 Δx: 132.4°
+  // and 146.7° as −14.5° and −12.0°. The outer layer reads every cap from 30° to 160° within
+  // 3.4° at those resolutions (LaidDownCap* tests).
+  const bool twoD = dimension == Dimension::Two;
+  const auto height = [&](const Vec3& p) { return twoD ? p.y() : p.z(); };
+  std::vector<Vec3> surface;
+  for (const std::size_t i : surfaceLayer(liquid, dx)) {
+    if (height(liquid[i]) > wallHeight + band) surface.push_back(liquid[i]);
+  }
+  const std::size_t needed = twoD ? 3 : 4;
+  if (surface.size() < needed) {
+    throw Error("sessileContactAngle: " + std::to_string(surface.size()) + " surface particles above the wall band, " +
+                std::to_string(needed) + " needed for the fit");
+  }
+  Vec3 centre;
+  Real radius;
+  if (twoD) {
+    const CircleFit fit = fitCircle(surface);
+    centre = fit.centre;
+    radius = fit.radius;
+  } else {
+    const SphereFit fit = fitSphere(surface);
+    centre = fit.centre;
+    radius = fit.radius;
+  }
+  // Outer-layer particles sit half a spacing inside the liquid's surface.
+  const Real R = radius + 0.5 * dx;
+  return std::acos(std::clamp(-(height(centre) - wallHeight) / R, -1.0, 1.0));
+}
+
+std::vector<Vec3> liquidPositions(const Simulation& sim) {
   const auto& x = sim.particles().x();
-  const Real dx = sim.config().numerics.spacing;
-  std::map<std::pair<long, long>, Vec3> top;
-  for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) {
-    const std::pair<long, long> column(std::lround(std::floor(x[i].x() / dx)), std::lround(std::floor(x[i].y() / dx)));
-    const auto it = top.find(column);
-    if (it == top.end() || x[i].z() > it->second.z()) top[column] = x[i];
-  }
-  std::vector<Vec3> cap;
-  for (const auto& [column, p] : top) {
-    if (p.z() > wallZ + band) cap.push_back(p);
-  }
-  if (cap.size() < 4) throw Error("sessileContactAngle3D: fewer than 4 surface points above the wall band");
-  const SphereFit fit = fitSphere(cap);
-  const Real R = fit.radius + 0.5 * dx;
-  return std::acos(std::clamp(-(fit.centre.z() - wallZ) / R, -1.0, 1.0));
+  return {x.begin(), x.begin() + static_cast<std::ptrdiff_t>(sim.particles().fluidCount())};
+}
+
+Real sessileContactAngle2D(const Simulation& sim, Real wallY, Real band) {
+  return sessileContactAngle(liquidPositions(sim), sim.config().numerics.spacing, Dimension::Two, wallY, band);
+}
+
+Real sessileContactAngle3D(const Simulation& sim, Real wallZ, Real band) {
+  return sessileContactAngle(liquidPositions(sim), sim.config().numerics.spacing, Dimension::Three, wallZ, band);
 }
 
 OutlineShape outlineShape2D(const Simulation& sim) {

@@ -1,6 +1,7 @@
 #pragma once
 /// @file The measurements behind the core validation checks (validation.md §2), shared by
 /// the tests and the validation report so both compute the same number the same way.
+#include <cstddef>
 #include <vector>
 
 #include "sph/simulation/simulation.hpp"
@@ -74,14 +75,6 @@ struct CircleFit {
 };
 CircleFit fitCircle(const std::vector<Vec3>& points);
 
-/// Static contact angle of a 2-D sessile drop on a wall whose surface is the plane
-/// y = wallY [rad]: a circle is fitted to the drop's outline (the highest particle of each
-/// column one Δx wide) above the band wallY + `band` (the foot, where the wall force bends
-/// the profile, is left out) and the
-/// angle follows from the circle's height over the wall, cos θ = −(y_c − wallY)/R, with R
-/// the fitted radius plus Δx/2 (outline particles sit half a spacing inside the surface).
-Real sessileContactAngle2D(const Simulation& sim, Real wallY, Real band);
-
 /// Sphere through points by least squares (the Kåsa fit in 3-D).
 struct SphereFit {
   Vec3 centre = Vec3::Zero();  ///< [m]
@@ -89,10 +82,30 @@ struct SphereFit {
 };
 SphereFit fitSphere(const std::vector<Vec3>& points);
 
-/// Static contact angle of a 3-D sessile drop on a wall whose surface is the plane
-/// z = wallZ [rad], the 3-D form of sessileContactAngle2D(): a sphere is fitted to the
-/// highest particle of every column Δx × Δx above wallZ + `band`, and
-/// cos θ = −(z_c − wallZ)/R with R the fitted radius plus Δx/2.
+/// The outer layer of a liquid body given by its particle positions: the indices of the
+/// particles whose neighbours within 2 Δx have their centroid more than 0.3 Δx away from
+/// them (half a ball of neighbours puts it 0.75 Δx away, a full one within the disorder of
+/// the arrangement) and which have nothing within Δx of the point 1.5 Δx out, away from
+/// that centroid (which leaves out the particles beside a vacancy or a grain boundary).
+/// 2-D positions have z = 0.
+std::vector<std::size_t> surfaceLayer(const std::vector<Vec3>& x, Real dx);
+
+/// Static contact angle [rad] of a sessile drop, given as the positions of its liquid
+/// particles, on a wall whose surface is the line y = wallHeight (2-D) or the plane
+/// z = wallHeight (3-D): a circle (sphere) is fitted by least squares to the drop's surface
+/// particles above wallHeight + `band` (the foot, where the wall force bends the profile, is
+/// left out), and cos θ = −(y_c − wallHeight)/R with R the fitted radius plus Δx/2 (surface
+/// particles sit half a spacing inside the surface); the surface particles are the outer
+/// layer, surfaceLayer().
+Real sessileContactAngle(const std::vector<Vec3>& liquid, Real dx, Dimension dimension, Real wallHeight, Real band);
+
+/// The fluid particles' positions of a run.
+std::vector<Vec3> liquidPositions(const Simulation& sim);
+
+/// sessileContactAngle() of a 2-D run on the wall y = wallY [rad].
+Real sessileContactAngle2D(const Simulation& sim, Real wallY, Real band);
+
+/// sessileContactAngle() of a 3-D run on the wall z = wallZ [rad].
 Real sessileContactAngle3D(const Simulation& sim, Real wallZ, Real band);
 
 /// Shape of a 2-D liquid body from its outline about the centre of mass (sectors two

@@ -1,0 +1,43 @@
+#pragma once
+// The liquid's particle positions at the instants a capillarity report measures, saved
+// beside its result table (one file per run), so that a measure can be changed and the
+// numbers recomputed without rerunning the simulations (a 3-D sessile drop is ~10 min).
+// File: <table without .csv>_states/<run key, commas as '_'>.csv, columns sample,x,y,z [m].
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sph/simulation/simulation.hpp"
+
+namespace sph::bench {
+
+class LiquidStates {
+ public:
+  LiquidStates(const std::string& table, std::string key) {
+    std::filesystem::path dir(table);
+    dir.replace_extension("");
+    dir += "_states";
+    std::filesystem::create_directories(dir);
+    for (char& c : key) {
+      if (c == ',') c = '_';
+    }
+    m_out.open(dir / (key + ".csv"));
+    m_out << "sample,x,y,z\n";
+  }
+
+  /// Appends the fluid particles' positions of `sim` as sample `sample`.
+  void add(int sample, const Simulation& sim) {
+    const auto& x = sim.particles().x();
+    char line[96];
+    for (std::size_t i = 0; i < sim.particles().fluidCount(); ++i) {
+      std::snprintf(line, sizeof line, "%d,%.7g,%.7g,%.7g\n", sample, x[i].x(), x[i].y(), x[i].z());
+      m_out << line;
+    }
+  }
+
+ private:
+  std::ofstream m_out;
+};
+
+}  // namespace sph::bench
