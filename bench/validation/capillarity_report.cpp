@@ -2,6 +2,9 @@
 // docs/validation.md §2): the sessile-drop angle for each requested θ, started from another
 // angle than the calibration's (sessileAngle()), and the square patch relaxing to a
 // circle. One CSV row per run, appended as each finishes, so an interrupted run resumes.
+// Columns check,r_over_dx,target,value,extra: for the square patch value = circularity and
+// extra = max speed/(σ/μ); for a sessile drop value = angle [deg] and extra = its drift over
+// the two capillary times before the samples [deg] (checks::settleAndMeasure).
 //
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d.csv
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_3d.csv 3 [R/dx,...]
@@ -21,12 +24,13 @@
 
 #include "liquid_states.hpp"
 #include "resumable_csv.hpp"
+#include "sph/core/error.hpp"
 #include "sph/simulation/standard_cases.hpp"
 #include "sph/simulation/validation_checks.hpp"
 
 namespace {
 
-double sessileAngle(int across, double targetDeg, bool threeD, sph::bench::LiquidStates& states) {
+sph::checks::SettledAngle sessileAngle(int across, double targetDeg, bool threeD, sph::bench::LiquidStates& states) {
   const double target = targetDeg * sph::kPi / 180.0;
   // The start differs from the calibration's, so the check tests it rather than replaying it:
   // the calibration was measured from 60° and 120° starts (3-D, λ ≤ 0.15: 120° and 150°, since
@@ -38,12 +42,11 @@ double sessileAngle(int across, double targetDeg, bool threeD, sph::bench::Liqui
              : sph::cases::sessileDrop2D(across, start * sph::kPi / 180.0, std::nullopt, target);
   sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
   const double band = 2.0 * config.numerics.spacing;  // as the wetting calibration measured it
-  int sample = 0;
-  return sph::checks::timeAverage(sim, threeD ? 10.0 : 12.0, 0.2, 5, [&](const sph::Simulation& s) {
-           states.add(++sample, s);
-           return threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
-                         : sph::checks::sessileContactAngle2D(s, 0.0, band);
-         }) * 180.0 / sph::kPi;
+  // At least 12 capillary times (3-D: 10), as the calibration (checks::settleAndMeasure).
+  return sph::checks::settleAndMeasure(sim, threeD ? 10.0 : 12.0, [&](const sph::Simulation& s) {
+    return (threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band) : sph::checks::sessileContactAngle2D(s, 0.0, band)) *
+           180.0 / sph::kPi;
+  }, [&](int sample, const sph::Simulation& s) { states.add(sample, s); });
 }
 
 }  // namespace
@@ -83,9 +86,14 @@ int main(int argc, char** argv) {
       std::printf("sessile drop, theta = %d deg, R/dx = %d ...\n", target, across);
       std::fflush(stdout);
       sph::bench::LiquidStates states(csv, key);
-      const double theta = sessileAngle(across, target, threeD, states);
-      table.append(key, sph::bench::ResumableCsv::key(theta, 0));
-      std::printf("  measured %.1f deg\n", theta);
+      try {
+        const sph::checks::SettledAngle r = sessileAngle(across, target, threeD, states);
+        table.append(key, sph::bench::ResumableCsv::key(r.angle, r.drift));
+        std::printf("  measured %.1f deg after %g capillary times (%+.1f deg over the two before)\n", r.angle,
+                    r.settleTime, r.drift);
+      } catch (const sph::ConfigError& e) {
+        std::printf("  refused, not recorded: %s\n", e.what());  // e.g. outside the calibrated range
+      }
     }
   }
   return 0;

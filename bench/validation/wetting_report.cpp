@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     return threeD && lambda <= 0.15 + 1e-9 ? std::vector<int>{120, 150} : std::vector<int>{60, 120};
   };
   const double range = 5.0;
-  sph::bench::ResumableCsv table(csv, "range_ratio,r_over_dx,wall_ratio,start,contact_angle_deg,max_speed,steps", 4);
+  sph::bench::ResumableCsv table(csv, "range_ratio,r_over_dx,wall_ratio,start,contact_angle_deg,max_speed,steps,settle_time,drift_deg", 4);
   for (double lambda : lambdas) {
     for (int start : startsFor(lambda)) {
       const std::string key = sph::bench::ResumableCsv::key(range, across, lambda, start);
@@ -57,14 +57,16 @@ int main(int argc, char** argv) {
                                       : sph::cases::sessileDrop2D(across, startAngle, lambda, std::nullopt, range);
       if (threeD) config.numerics.surfaceTension.strengthFactorOverride = 1.0 / 0.877;  // see the header
       sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
-      const double band = 2.0 * config.numerics.spacing;  // settle 12 capillary times √(ρR³/σ) (3-D: 10)
+      const double band = 2.0 * config.numerics.spacing;
       sph::bench::LiquidStates states(csv, key);
-      int sample = 0;
-      double theta = sph::checks::timeAverage(sim, threeD ? 10.0 : 12.0, 0.2, 5, [&](const sph::Simulation& s) {
-                             states.add(++sample, s);
-                             return threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
-                                           : sph::checks::sessileContactAngle2D(s, 0.0, band);
-                           }) * 180.0 / sph::kPi;
+      // At least 12 capillary times √(ρR³/σ) (3-D: 10), then until the angle holds (checks::settleAndMeasure).
+      const sph::checks::SettledAngle settled =
+          sph::checks::settleAndMeasure(sim, threeD ? 10.0 : 12.0, [&](const sph::Simulation& s) {
+            return (threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
+                           : sph::checks::sessileContactAngle2D(s, 0.0, band)) *
+                   180.0 / sph::kPi;
+          }, [&](int sample, const sph::Simulation& s) { states.add(sample, s); });
+      double theta = settled.angle;
       // A drop that wets out to the plate's edge has no cap angle (the fit would see the film's
       // rim): recorded as nan, and the calibration skips it.
       double reach = 0.0;
@@ -74,7 +76,8 @@ int main(int argc, char** argv) {
       }
       const double plateEdge = config.geometry.walls.front().max.x() - range * config.numerics.spacing;
       if (threeD && reach > plateEdge) theta = std::nan("");
-      table.append(key, sph::bench::ResumableCsv::key(theta, sim.stats().maxSpeed, sim.stepCount()));
+      table.append(key, sph::bench::ResumableCsv::key(theta, sim.stats().maxSpeed, sim.stepCount(), settled.settleTime,
+                                                      settled.drift));
       std::printf("  contact angle = %.1f deg\n", theta);
     }
   }

@@ -44,9 +44,11 @@ TEST(Laplace3D, StaticDropPressureMatchesTwoSigmaOverRWithinThreePercent) {
 }
 
 // Young: a 2-D sessile drop (area of a semicircle of R = 1) laid down at 90° on a wall whose
-// contact angle is θ relaxes to θ within ±5° (validation.md §1). The wall ratio λ comes from
-// the wetting calibration, which was measured from 60° and 120° starts: starting from 90°
-// makes this a check of the calibration, not a replay of it.
+// contact angle is θ relaxes to θ within ±5° (validation.md §1), read once it has stopped
+// moving (checks::settleAndMeasure: at least 12 capillary times, then until the angle holds
+// to 0.5° over two), as the calibration was. The wall ratio λ comes from the wetting
+// calibration, which was measured from 60° and 120° starts: starting from 90° makes this a
+// check of the calibration, not a replay of it.
 class SessileDrop2D : public ::testing::TestWithParam<int> {};
 
 TEST_P(SessileDrop2D, SettlesAtTheRequestedContactAngleWithinFiveDegrees) {
@@ -54,10 +56,11 @@ TEST_P(SessileDrop2D, SettlesAtTheRequestedContactAngleWithinFiveDegrees) {
   const CaseConfig config = cases::sessileDrop2D(10, kPi / 2, std::nullopt, target);
   Simulation sim(config, cases::staticDropInitialState(config));
   const Real band = 2.0 * config.numerics.spacing;
-  const Real theta = checks::timeAverage(sim, 12.0, 0.2, 5, [&](const Simulation& s) {
-    return checks::sessileContactAngle2D(s, 0.0, band);
-  });
-  EXPECT_NEAR(theta * 180.0 / kPi, GetParam(), 5.0);
+  const checks::SettledAngle theta = checks::settleAndMeasure(
+      sim, 12.0, [&](const Simulation& s) { return checks::sessileContactAngle2D(s, 0.0, band) * 180.0 / kPi; },
+      [](int, const Simulation&) {});
+  EXPECT_NEAR(theta.angle, GetParam(), 5.0) << "settled after " << theta.settleTime << " capillary times";
+  EXPECT_LT(std::abs(theta.drift), checks::kSettleTolerance) << "still moving at " << theta.settleTime;
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, SessileDrop2D, ::testing::Values(30, 60, 90, 120, 150),

@@ -1,6 +1,7 @@
 #pragma once
 /// @file The measurements behind the core validation checks (validation.md §2), shared by
 /// the tests and the validation report so both compute the same number the same way.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -52,6 +53,45 @@ Real timeAverage(Simulation& sim, Real start, Real interval, int samples, Measur
     sum += measure(sim);
   }
   return sum / samples;
+}
+
+/// A sessile drop's contact angle once it has stopped moving. A drop spreading towards a low
+/// angle approaches it slowly (2-D, 30° at R = 10 Δx: still −5.4° over the last two capillary
+/// times at t = 12), so a fixed settling time reads a point on the way. The drop runs at least
+/// `minTime`; then `measure(sim)` (an angle [deg]) is read every two capillary times until it
+/// moved less than kSettleTolerance over the last two, or kSettleMaxTime is reached; then five
+/// samples 0.2 apart are averaged, and `onSample(k, sim)` sees each (k = 1..5). Times are in
+/// capillary times √(ρR³/σ), which is 1 s in the standard sessile cases.
+struct SettledAngle {
+  Real angle = 0.0;       ///< mean of the five samples [deg]
+  Real drift = 0.0;       ///< the angle's change over the two capillary times before them [deg]
+  Real settleTime = 0.0;  ///< when the samples began [s]
+};
+inline constexpr Real kSettleTolerance = 0.5;  ///< [deg] over two capillary times
+inline constexpr Real kSettleMaxTime = 40.0;   ///< [s]
+
+template <class Measure, class OnSample>
+SettledAngle settleAndMeasure(Simulation& sim, Real minTime, Measure measure, OnSample onSample) {
+  const Real step = 2.0;
+  Real t = minTime - step;
+  sim.advanceTo(t);
+  Real previous = measure(sim);
+  SettledAngle result;
+  for (;;) {
+    t += step;
+    sim.advanceTo(t);
+    const Real now = measure(sim);
+    result.drift = now - previous;
+    previous = now;
+    if (std::abs(result.drift) < kSettleTolerance || t + step > kSettleMaxTime + 1e-9) break;
+  }
+  result.settleTime = t;
+  int sample = 0;
+  result.angle = timeAverage(sim, t, 0.2, 5, [&](const Simulation& s) {
+    onSample(++sample, s);
+    return measure(s);
+  });
+  return result;
 }
 
 /// Mechanical (virial) pressure of the liquid inside the ball |x − centre| < radius [Pa]:
