@@ -527,8 +527,12 @@ class Report:
                "Target: β_max falls as θ rises, like Pasandideh-Fard's formula in sign and roughly in size. "
                f"Measured: the least-squares slope dβ_max/dθ over the cases that ran, against the slope of "
                f"Pasandideh-Fard's β_max at the same (We, Re, θ); \"roughly in size\" is read as within a factor "
-               f"{THETA_SIZE_FACTOR:g}. Angles outside the 3-D wetting calibration (≈ 40–135°) are refused by the "
-               "solver and listed as failed with its message.", "",
+               f"{THETA_SIZE_FACTOR:g}. Angles outside the 3-D wetting calibration of the binary that ran the "
+               "case are refused by the solver and listed as failed with its message (the message names the "
+               "range). The wetting calibration was remeasured on 2026-12-16 (docs/validation.md §2): a case "
+               "whose `git_commit` is older ran with the previous table, in which θ = 90° meant λ = 0.482 "
+               "(≈ 95° by today's measure) and θ = 120° meant λ = 0.22 (≈ 128°); its range was 39.6–134.8°, "
+               "today's is 30.4–167.9°.", "",
                "| D/Δx | θ [°] that ran | β_max | slope SPH [1/rad] | slope P-F [1/rad] | ratio | result |",
                "| --- | --- | --- | --- | --- | --- | --- |"]
         for L in self.levels:
@@ -1101,7 +1105,7 @@ class Report:
               "Every result below is computed by this script from the tables (a level or case that has not run "
               "reads \"not run\", a failed case \"failed\", a target with cases still missing \"incomplete\"; none "
               "of those is a pass). A case the solver refuses (status `invalid`: inputs outside its calibration, "
-              "e.g. θ = 30° and 150° against the 3-D wetting calibration's ≈ 40–135°) is a failed row of its own "
+              "e.g. a contact angle outside the 3-D wetting calibration of the binary that ran it) is a failed row of its own "
               "at the end of the table and is left out of the aggregate targets it would belong to. Details and per-case numbers are in the sections that follow.", "",
               "<!-- CAMPAIGN-TARGETS -->",
               "| target | tolerance | D/Δx | measured | result | note |", "| --- | --- | --- | --- | --- | --- |"]

@@ -171,7 +171,7 @@ def write_table(strength):
         err = float(r["sigma_eff_over_continuum"]) * factors[key] - 1
         rows.append(("Laplace 2-D, H = 5 dx (calibrated; the factor is one number for all R)",
                      f"R/dx = {r['r_over_dx']}", f"{100 * err:+.1f} %", "3 %", verdict(abs(err) <= 0.03)))
-    for r in read("docs/data/laplace_3d.csv"):
+    for r in sorted(read("docs/data/laplace_3d.csv"), key=lambda r: int(r["r_over_dx"])):
         key = (3, float(r["range_ratio"]))
         if key not in factors or int(r["r_over_dx"]) < MIN_R_OVER_H * key[1]:
             continue
@@ -180,14 +180,26 @@ def write_table(strength):
                      f"R/dx = {r['r_over_dx']}", f"{100 * err:+.1f} %", "3 %", verdict(abs(err) <= 0.03)))
     cap = read("docs/data/capillarity_2d.csv")
     for dim, table_rows in ((2, cap), (3, read("docs/data/capillarity_3d.csv"))):
-        for r in table_rows:
-            if r["check"] == "sessile_angle":
-                err = float(r["value"]) - float(r["target"])
-                # the start sph_capillarity_report uses: another than the calibration's
-                start = 135 if dim == 3 and int(r["target"]) >= 150 else 90
-                rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg)",
-                             f"R/dx = {r['r_over_dx']}", f"{float(r['value']):.1f} deg ({err:+.1f})", "5 deg",
-                             verdict(abs(err) <= 5)))
+        sessile = [r for r in table_rows if r["check"] == "sessile_angle"]
+        # a requested angle with no row at a resolution that has rows: refused (outside the
+        # calibrated range) or not run
+        for res in sorted({int(r["r_over_dx"]) for r in sessile}):
+            have = {int(r["target"]) for r in sessile if int(r["r_over_dx"]) == res}
+            for target in (30, 60, 90, 120, 150):
+                if target not in have:
+                    sessile.append(dict(check="sessile_angle", r_over_dx=str(res), target=str(target), value=""))
+        sessile.sort(key=lambda r: (int(r["r_over_dx"]), int(r["target"])))
+        for r in sessile:
+            if not r["value"]:
+                rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg", f"R/dx = {r['r_over_dx']}",
+                             "no row: refused (outside the calibrated range) or not run", "5 deg", "not run"))
+                continue
+            err = float(r["value"]) - float(r["target"])
+            # the start sph_capillarity_report uses: another than the calibration's
+            start = 135 if dim == 3 and int(r["target"]) >= 150 else 90
+            rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg)",
+                         f"R/dx = {r['r_over_dx']}", f"{float(r['value']):.1f} deg ({err:+.1f})", "5 deg",
+                         verdict(abs(err) <= 5)))
     for r in cap:
         if r["check"] == "square_patch":
             res = float(r["r_over_dx"])
