@@ -259,8 +259,9 @@ Real sessileContactAngle(const std::vector<Vec3>& liquid, Real dx, Dimension dim
   // Δx wide (Δx × Δx in 3-D); wherever a column clips a steep side it holds a particle up to
   // a spacing inside the surface, and caps laid down on the lattice read low beyond 90°:
   // 3-D, R = 8 Δx: 116.5°, 140.5°, 160.2° as −4.6°, −9.3°, −15.8°; 2-D, R = 10 Δx: 132.4°
-  // and 146.7° as −14.5° and −12.0°. The outer layer reads every cap from 30° to 160° within
-  // 3.4° at those resolutions (LaidDownCap* tests).
+  // and 146.7° as −14.5° and −12.0°. The outer layer reads every cap laid down at 30–150°
+  // within 2.3° (3-D) and 3.4° (2-D) at R = 10 Δx (LaidDownCap* tests); at R = 8 Δx in 3-D
+  // within 1.8° from 45° up, but 4.5° high on a 30° cap, which is only 3.6 Δx thick.
   const bool twoD = dimension == Dimension::Two;
   const auto height = [&](const Vec3& p) { return twoD ? p.y() : p.z(); };
   std::vector<Vec3> surface;
