@@ -531,8 +531,9 @@ class Report:
                "case are refused by the solver and listed as failed with its message (the message names the "
                "range). The wetting calibration was remeasured on 2026-12-16 (docs/validation.md §2): a case "
                "whose `git_commit` is older ran with the previous table, in which θ = 90° meant λ = 0.482 "
-               "(≈ 95° by today's measure) and θ = 120° meant λ = 0.22 (≈ 128°); its range was 39.6–134.8°, "
-               "today's is 30.4–167.9°.", "",
+               "(≈ 95° by today's measure) and θ = 120° meant λ = 0.22 (≈ 128°), range 39.6–134.8°. The "
+               "solver still ships those 3-D rows: the remeasured ones (30.4–167.9°) are held until the "
+               "impact's sensitivity to them is understood (docs/validation.md §2, Wetting (3-D)).", "",
                "| D/Δx | θ [°] that ran | β_max | slope SPH [1/rad] | slope P-F [1/rad] | ratio | result |",
                "| --- | --- | --- | --- | --- | --- | --- |"]
         for L in self.levels:

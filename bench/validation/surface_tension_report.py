@@ -213,7 +213,8 @@ def write_table(strength):
             err = float(r["value"]) - float(r["target"])
             # the start sph_capillarity_report uses: another than the calibration's
             start = 135 if dim == 3 and int(r["target"]) >= 150 else 90
-            rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg)",
+            held = " with the remeasured rows (not shipped)" if dim == 3 and HOLD_3D_WETTING_ROWS else ""
+            rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg){held}",
                          f"R/dx = {r['r_over_dx']}", f"{float(r['value']):.1f} deg ({err:+.1f})", "5 deg",
                          verdict(abs(err) <= 5)))
     for r in cap:
