@@ -45,13 +45,11 @@ MIN_R_OVER_H = 1.6
 WETTING_R_OVER_DX = {2: 10, 3: 10}
 # The 3-D rows of the shipped wetting table are held at their 2026-12-15 values (measured with
 # the column-top angle, R/dx = 8): with the remeasured 3-D rows (sessile_3d.csv, R/dx = 10),
-# theta = 90 deg moves from lambda = 0.482 to 0.523 and the coarse 3-D dry impact
-# (DryWallImpact3D, D/dx = 16) goes from beta_max = 3.49 (+7.7 % on Laan) to 4.96 (+53 %,
-# still spreading at t* = 3). A 5 deg change of theta cannot move beta_max by 42 % in the
-# physics (Pasandideh-Fard: a few per cent); it points at the pair force wetting a lamella
-# thinner than its range H more than a thick cap, which has to be understood before the
-# remeasured rows are shipped (docs/validation.md section 2). The 3-D checks in the report
-# were run with the remeasured rows.
+# theta = 90 deg moves from lambda = 0.482 to 0.523, and the coarse 3-D dry impact
+# (DryWallImpact3D, D/dx = 16) goes from beta_max = 3.49 to 4.96; at lambda = 0.44 / 0.50 it
+# gives 4.41 / 4.32, so its beta_max scatters by +-20 % over lambda instead of following it.
+# The rows ship once that impact converges (docs/validation.md section 2, Wetting (3-D)).
+# The 3-D checks in the report were run with the remeasured rows.
 HOLD_3D_WETTING_ROWS = True
 
 

@@ -20,7 +20,10 @@ using sph::Real;
 // Dry wall in 3-D against Laan et al. (2014): water, D = 2 mm, U = 2 m/s (We = 110,
 // Re = 3990, β_Laan = 3.24), D/Δx = 16, θ = 90°: β_max within 15 %. Measured 3.493 at
 // t* = 2.5 (+7.7 %). Needs the 3-D surface-tension calibration, which buildImpactCase
-// checks (a missing one is a ConfigError, i.e. a failure, not a skip).
+// checks (a missing one is a ConfigError, i.e. a failure, not a skip). Fragile: at this
+// resolution β_max scatters with the wall ratio — 4.41 / 3.49 / 4.32 / 4.97 at λ = 0.44 /
+// 0.482 (θ = 90° in the shipped table) / 0.50 / 0.523 (measured 2026-12-16) — so the pass
+// holds for the shipped λ, not for its neighbourhood (docs/validation.md §2, Wetting (3-D)).
 TEST(DryWallImpact3D, MaxSpreadWithinFifteenPercentOfLaan) {
   ImpactSpec s;
   s.dimension = Dimension::Three;
