@@ -41,12 +41,7 @@ sph::checks::SettledAngle sessileAngle(int across, double targetDeg, bool threeD
       threeD ? sph::cases::sessileDrop3D(across, start * sph::kPi / 180.0, std::nullopt, target)
              : sph::cases::sessileDrop2D(across, start * sph::kPi / 180.0, std::nullopt, target);
   sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
-  const double band = 2.0 * config.numerics.spacing;  // as the wetting calibration measured it
-  // At least 12 capillary times (3-D: 10), as the calibration (checks::settleAndMeasure).
-  return sph::checks::settleAndMeasure(sim, threeD ? 10.0 : 12.0, [&](const sph::Simulation& s) {
-    return (threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band) : sph::checks::sessileContactAngle2D(s, 0.0, band)) *
-           180.0 / sph::kPi;
-  }, [&](int sample, const sph::Simulation& s) { states.add(sample, s); });
+  return sph::bench::settledSessileAngle(sim, states);  // as the wetting calibration read it
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sph/simulation/simulation.hpp"
+#include "sph/simulation/validation_checks.hpp"
 
 namespace sph::bench {
 
@@ -39,5 +40,21 @@ class LiquidStates {
  private:
   std::ofstream m_out;
 };
+
+/// The protocol both sessile reports (wetting calibration, capillarity checks) read a drop
+/// with: settled at least 12 capillary times (3-D: 10) and then until its angle holds
+/// (checks::settleAndMeasure), the angle [deg] of its outer layer above a band 2 Δx over the
+/// wall at height 0, the five sampled states saved to `states`.
+inline checks::SettledAngle settledSessileAngle(Simulation& sim, LiquidStates& states) {
+  const bool threeD = sim.config().numerics.dimension == Dimension::Three;
+  const double band = 2.0 * sim.config().numerics.spacing;
+  return checks::settleAndMeasure(
+      sim, threeD ? 10.0 : 12.0,
+      [&](const Simulation& s) {
+        return (threeD ? checks::sessileContactAngle3D(s, 0.0, band) : checks::sessileContactAngle2D(s, 0.0, band)) *
+               180.0 / kPi;
+      },
+      [&](int sample, const Simulation& s) { states.add(sample, s); });
+}
 
 }  // namespace sph::bench

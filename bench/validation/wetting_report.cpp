@@ -57,15 +57,8 @@ int main(int argc, char** argv) {
                                       : sph::cases::sessileDrop2D(across, startAngle, lambda, std::nullopt, range);
       if (threeD) config.numerics.surfaceTension.strengthFactorOverride = 1.0 / 0.877;  // see the header
       sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
-      const double band = 2.0 * config.numerics.spacing;
       sph::bench::LiquidStates states(csv, key);
-      // At least 12 capillary times √(ρR³/σ) (3-D: 10), then until the angle holds (checks::settleAndMeasure).
-      const sph::checks::SettledAngle settled =
-          sph::checks::settleAndMeasure(sim, threeD ? 10.0 : 12.0, [&](const sph::Simulation& s) {
-            return (threeD ? sph::checks::sessileContactAngle3D(s, 0.0, band)
-                           : sph::checks::sessileContactAngle2D(s, 0.0, band)) *
-                   180.0 / sph::kPi;
-          }, [&](int sample, const sph::Simulation& s) { states.add(sample, s); });
+      const sph::checks::SettledAngle settled = sph::bench::settledSessileAngle(sim, states);
       double theta = settled.angle;
       // A drop that wets out to the plate's edge has no cap angle (the fit would see the film's
       // rim): recorded as nan, and the calibration skips it.
