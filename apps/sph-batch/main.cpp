@@ -7,7 +7,8 @@
 // Writes into the output folder outcomes.csv, outcomes.json (one row per case) and
 // outcomes_series.h5 (every case's time series), rewritten atomically after every case, and
 // cases/<hash>.json, one record per finished case: running the same command again skips
-// the cases whose record says "ok" (resume) and reruns the others. A case that fails (bad
+// the cases whose record says "ok" (resume) and reruns the others, and those whose record
+// has another outcome format version (other definitions). A case that fails (bad
 // input found when it is built, divergence) is recorded with its status and message and the
 // batch goes on. docs/batch.md describes the batch file and the outputs.
 // Exit codes: 0 the batch ran (failed cases are in the tables), 1 usage, 2 bad batch file,

@@ -20,7 +20,8 @@ using nlohmann::json;
 namespace sph::app {
 namespace {
 
-constexpr const char* kTableFormatVersion = "1.0";
+// 1.1: the 3-D contact diameter is the coverage front (docs/outcome_definitions.md).
+constexpr const char* kTableFormatVersion = "1.1";
 
 /// Numbers as JSON, NaN and infinities as null (a missing value for every reader).
 json number(Real v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -189,6 +190,9 @@ std::optional<json> loadRecord(const fs::path& dir, const io::BatchCase& c) {
   try {
     json rec = json::parse(in);
     if (rec.value("hash", "") != c.hash || !rec.contains("row")) return std::nullopt;
+    // A record of another outcome format measured with other definitions: the case runs
+    // again, so that one table never mixes them.
+    if (rec.value("format_version", "") != kTableFormatVersion) return std::nullopt;
     return rec;
   } catch (const json::exception&) {
     return std::nullopt;  // unreadable: the case runs again

@@ -4,8 +4,9 @@ sph_add_test(impact_physics_test LABELS physics SOURCES impact_physics_test.cpp)
 target_compile_definitions(impact_physics_test PRIVATE SPH_IMPACT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Quarter/half domains with mirror planes against the whole domain (issue 6).
 sph_add_test(impact_symmetry_test LABELS physics COST 60 SOURCES impact_symmetry_test.cpp)
-# 3-D dry wall against Laan (minutes: it starts first).
-sph_add_test(impact_laan_3d_test LABELS physics COST 1000 SOURCES impact_laan_3d_test.cpp)
+# The coarse 3-D dry wall (three runs of ~20 s: it starts first).
+sph_add_test(impact_dry_3d_test LABELS physics COST 1000 SOURCES impact_dry_3d_test.cpp)
+target_compile_definitions(impact_dry_3d_test PRIVATE SPH_IMPACT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # sph-batch end to end: failure isolation, resume, and (with MPI) 2 ranks against serial.
 sph_add_test(sph_batch_test LABELS integration SOURCES sph_batch_test.cpp LIBS sph::io)

@@ -154,7 +154,7 @@ json wetCase(const std::string& name, const std::string& liquid, double rho, dou
 
 void writeTable(const fs::path& dir, const json& cases) {
   fs::create_directories(dir);
-  std::ofstream(dir / "outcomes.json") << json{{"format", "sph-batch-outcomes"}, {"format_version", "1.0"},
+  std::ofstream(dir / "outcomes.json") << json{{"format", "sph-batch-outcomes"}, {"format_version", "1.1"},
                                                {"sph_version", "test"}, {"git_commit", "fixture"},
                                                {"cases", cases}}
                                               .dump(1);

@@ -1,17 +1,11 @@
 // Coarse drop impacts against published numbers and a saved answer (issue 4; validation.md §3–4).
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
-
 #include "sph/core/error.hpp"
 #include "sph/diagnostics/outcome_series.hpp"
 #include "sph/simulation/impact_case.hpp"
 #include "sph/simulation/simulation.hpp"
+#include "saved_answer.hpp"
 #include "single_thread.hpp"
 
 namespace {
@@ -45,53 +39,19 @@ ImpactSpec dryWall2D() {
   return s;
 }
 
-const char* kAnswer = SPH_IMPACT_TEST_DATA "/dry_wall_2d_answer.csv";
-
 // β(t*) and H_apex(t*) of the coarse 2-D dry-wall impact against the saved answer
-// (tests/apps/data/dry_wall_2d_answer.csv, written by this test with SPH_WRITE_ANSWERS=1).
-// Tolerances: |Δβ| ≤ 0.03 + 3 % of β and |ΔH_apex| ≤ Δx/2 per frame — room for the
-// summation-order differences of another compiler or thread count, far below the change a
-// different physics term or wall treatment makes (β moves by > 0.1 by t* = 1).
+// (tests/apps/data/dry_wall_2d_answer.csv, written by this test with SPH_WRITE_ANSWERS=1;
+// tolerances in saved_answer.hpp: β moves by > 0.1 by t* = 1 under another physics term or
+// wall treatment).
 TEST(DryWallImpact2D, SpreadAndApexHistoryMatchTheSavedAnswer) {
   const ImpactRun run = runCase(dryWall2D());
-  const auto cols = sph::diagnostics::seriesColumns(run.outcome.series(), Dimension::Two);
-  auto column = [&](const std::string& name) {
-    for (const auto& c : cols) {
-      if (c.name == name) return c.values;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return std::vector<Real>{};
-  };
-  const auto tStar = column("t_star"), beta = column("beta"), apex = column("H_apex");
-  if (std::getenv("SPH_WRITE_ANSWERS") != nullptr) {
-    std::ofstream out(kAnswer);
-    out << "# 2-D dry-wall impact: water, D = 2 mm, U = 2 m/s, theta = 90 deg, D/dx = 20 (tests/apps/impact_physics_test.cpp)\n";
-    out << "t_star,beta,H_apex\n";
-    out.precision(10);
-    for (std::size_t k = 0; k < tStar.size(); ++k) out << tStar[k] << "," << beta[k] << "," << apex[k] << "\n";
-  }
-  std::ifstream in(kAnswer);
-  ASSERT_TRUE(in) << kAnswer;
-  std::string line;
-  std::vector<std::vector<Real>> rows;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
-    std::stringstream ss(line);
-    std::vector<Real> row;
-    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  ASSERT_EQ(rows.size(), tStar.size());
-  const Real dx = run.impact.spacing;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    SCOPED_TRACE("t* = " + std::to_string(rows[k][0]));
-    EXPECT_NEAR(tStar[k], rows[k][0], 1e-9);
-    EXPECT_NEAR(beta[k], rows[k][1], 0.03 + 0.03 * rows[k][1]);
-    if (std::isfinite(rows[k][2])) {
-      EXPECT_NEAR(apex[k], rows[k][2], 0.5 * dx);
-    }
-  }
+  sph::testing::expectSavedAnswer(
+      run.outcome, Dimension::Two, run.impact.spacing, SPH_IMPACT_TEST_DATA "/dry_wall_2d_answer.csv",
+      "2-D dry-wall impact: water, D = 2 mm, U = 2 m/s, theta = 90 deg, D/dx = 20 (tests/apps/impact_physics_test.cpp)",
+      1.0);
   // And the physics it encodes: the drop spreads (β grows past 2 by t* = 1) and flattens.
+  const auto beta = sph::testing::seriesColumn(run.outcome, Dimension::Two, "beta");
+  const auto apex = sph::testing::seriesColumn(run.outcome, Dimension::Two, "H_apex");
   EXPECT_GT(beta.back(), 2.0);
   EXPECT_LT(apex.back(), 0.6 * run.impact.effectiveDiameter);
 }

@@ -146,6 +146,24 @@ TEST(SphBatch, ResumeAfterAKilledBatchGivesTheUninterruptedTables) {
   EXPECT_EQ(table(d / "resumed" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
 }
 
+// A record written under another outcome format version measured with other definitions:
+// the case runs again (one table never mixes definitions); the others are kept.
+TEST(SphBatch, ARecordOfAnotherOutcomeFormatIsRunAgain) {
+  const fs::path d = workDir("format");
+  const std::string batch = (kCases / "small_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1", d / "first.txt"), 0) << slurp(d / "first.txt");
+  const auto t = table(d / "out" / "outcomes.csv");
+  const fs::path record = d / "out" / "cases" / (cellOf(t, 2, "hash") + ".json");
+  json rec = json::parse(slurp(record));
+  ASSERT_TRUE(rec.contains("format_version"));
+  rec["format_version"] = "1.0";
+  std::ofstream(record) << rec.dump(1);
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1", d / "second.txt"), 0);
+  EXPECT_NE(slurp(d / "second.txt").find("1 to run (2 done before)"), std::string::npos) << slurp(d / "second.txt");
+  EXPECT_NE(json::parse(slurp(record))["format_version"], "1.0");
+  EXPECT_EQ(table(d / "out" / "outcomes.csv"), t);
+}
+
 #if defined(SPH_MPIEXEC)
 TEST(SphBatch, TwoMpiRanksGiveTheSerialTables) {
   const std::string mpiexec = SPH_MPIEXEC;

@@ -30,6 +30,9 @@ void OutcomeSettings::validate() const {
   if (!(contactQuantile > 0.0 && contactQuantile <= 1.0)) {
     throw ConfigError("/outcomes/contact_quantile", "must be in (0, 1], got " + number(contactQuantile));
   }
+  if (!(contactCoverage > 0.0 && contactCoverage <= 1.0)) {
+    throw ConfigError("/outcomes/contact_coverage", "must be in (0, 1], got " + number(contactCoverage));
+  }
   requirePositive(apexRadiusFactor, "/outcomes/apex_radius_factor", "[-] (multiple of dx)");
   if (!(crownClearanceFactor >= 0.0) || !std::isfinite(crownClearanceFactor)) {
     throw ConfigError("/outcomes/crown_clearance_factor", "must be >= 0 [-] (multiple of dx), got " +

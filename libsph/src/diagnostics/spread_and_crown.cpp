@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sph::diagnostics {
@@ -19,11 +21,76 @@ Real quantile(std::vector<Real>& values, Real q) {
   return values[lo] + frac * (values[hi] - values[lo]);
 }
 
+/// Sub-cells per Δx of the coverage raster: fine enough that the covered area of a particle
+/// footprint does not depend on where it sits relative to the axis.
+constexpr int kSubCells = 4;
+
+/// Front radius [m] of the 3-D coverage rule (see contactDiameter) from the horizontal
+/// offsets of the contact-layer particles from the axis, in units of Δx. Each particle
+/// covers its Δx × Δx footprint, rasterised as the kSubCells² sub-cells whose centres are
+/// nearest to it.
+Real coverageFront(const std::vector<std::pair<Real, Real>>& offsets, Real dx, Real threshold) {
+  using Cell = std::pair<std::int64_t, std::int64_t>;
+  std::vector<Cell> cells;
+  cells.reserve(offsets.size() * kSubCells * kSubCells);
+  // First sub-cell of a footprint [p − ½, p + ½): the one whose centre (i + ½)/k is nearest
+  // to p − ½ + 1/(2k), i.e. i = ⌊k (p − ½) + ½⌋.
+  auto first = [](Real p) { return static_cast<std::int64_t>(std::floor(kSubCells * (p - 0.5) + 0.5)); };
+  for (const auto& [px, py] : offsets) {
+    const std::int64_t i0 = first(px), j0 = first(py);
+    for (std::int64_t i = i0; i < i0 + kSubCells; ++i) {
+      for (std::int64_t j = j0; j < j0 + kSubCells; ++j) cells.emplace_back(i, j);
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  // Annulus k of a sub-cell: k Δx ≤ (radius of its centre) < (k + 1) Δx.
+  auto annulus = [](std::int64_t i, std::int64_t j) {
+    return static_cast<std::size_t>(std::hypot(static_cast<Real>(i) + 0.5, static_cast<Real>(j) + 0.5) / kSubCells);
+  };
+  std::size_t outer = 0;
+  for (const auto& [i, j] : cells) outer = std::max(outer, annulus(i, j));
+  const std::size_t n = outer + 2;  // one empty annulus beyond the last covered one
+  std::vector<Real> covered(n, 0.0), total(n, 0.0);
+  for (const auto& [i, j] : cells) covered[annulus(i, j)] += 1.0;
+  const auto reach = static_cast<std::int64_t>(n) * kSubCells;
+  for (std::int64_t i = -reach; i < reach; ++i) {
+    for (std::int64_t j = -reach; j < reach; ++j) {
+      const std::size_t k = annulus(i, j);
+      if (k < n) total[k] += 1.0;
+    }
+  }
+  auto share = [&](std::size_t k) { return total[k] > 0.0 ? covered[k] / total[k] : 0.0; };
+  // The last annulus at or above the threshold; the next one is below it by construction.
+  std::optional<std::size_t> last;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (share(k) >= threshold) last = k;
+  }
+  if (!last) {
+    // No annulus is covered that much (a first touch of a few particles): the front lies
+    // inside the first annulus's mid-radius, in proportion to its coverage (continuous with
+    // the rule below as f_0 reaches the threshold).
+    return 0.5 * dx * share(0) / threshold;
+  }
+  const Real past = (share(*last) - threshold) / (share(*last) - share(*last + 1));  // in [0, 1]
+  return (static_cast<Real>(*last) + 0.5 + past) * dx;
+}
+
 }  // namespace
 
 Real contactDiameter(const SnapshotView& view, const LiquidBodies& bodies, const MainBody& main,
                      const ImpactGeometry& geometry, const OutcomeSettings& settings) {
   const Real layer = (settings.contactLayerFactor + kBandRoundOff) * geometry.dx;
+  if (view.dims() == 3) {
+    std::vector<std::pair<Real, Real>> offsets;
+    for (const auto i : bodies.membersOf(main.index)) {
+      if (heightAboveWall(view, geometry, view.x[i]) > layer) continue;
+      const Vec3 d = view.separation(view.x[i], geometry.axis) / geometry.dx;
+      offsets.emplace_back(d.x(), d.y());
+    }
+    if (offsets.empty()) return 0.0;
+    return 2.0 * coverageFront(offsets, geometry.dx, settings.contactCoverage);
+  }
   std::vector<Real> r;
   for (const auto i : bodies.membersOf(main.index)) {
     if (heightAboveWall(view, geometry, view.x[i]) <= layer) r.push_back(radialDistance(view, geometry, view.x[i]));

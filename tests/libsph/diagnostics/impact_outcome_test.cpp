@@ -43,13 +43,14 @@ TEST(ImpactOutcome, SpreadingDiscGivesBetaOfTimeAndItsMaximumAndDeposition) {
       c.disc(Vec3::Zero(), radiusInDx[k] * kDx, 0.5 * kDx);
       c.disc(Vec3::Zero(), 4 * kDx, 1.5 * kDx);
       const FrameOutcome& f = acc.addFrame(tOfStar(0.5 * static_cast<Real>(k)), c.view());
-      EXPECT_NEAR(f.beta, 2.0 * radiusInDx[k] * kDx / kD0, 1e-9);
+      // 2-D: the maximum |x − x0| (exact); 3-D: the coverage front, within Δx on D_c.
+      EXPECT_NEAR(f.beta, 2.0 * radiusInDx[k] * kDx / kD0, dim == Dimension::Two ? 1e-9 : kDx / kD0);
       EXPECT_NEAR(f.timeStar, 0.5 * static_cast<Real>(k), 1e-12);
       EXPECT_TRUE(f.mainTouchesWall);
     }
     const ImpactSummary s = acc.summary();
     EXPECT_EQ(s.frames, radiusInDx.size());
-    EXPECT_NEAR(s.betaMax, 2.1, 1e-9);
+    EXPECT_NEAR(s.betaMax, 2.1, dim == Dimension::Two ? 1e-9 : kDx / kD0);
     EXPECT_NEAR(s.betaMaxTimeStar, 1.5, 1e-12);
     EXPECT_NEAR(s.betaMaxTime, tOfStar(1.5), 1e-15);
     EXPECT_TRUE(s.betaMaxReached);
@@ -228,6 +229,9 @@ TEST(ImpactOutcome, BadGeometrySettingsAndFrameOrderGiveConfigErrorsNamingTheFie
   OutcomeSettings s;
   s.contactQuantile = 0.0;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/contact_quantile");
+  s = OutcomeSettings{};
+  s.contactCoverage = 1.5;
+  EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/contact_coverage");
   s = OutcomeSettings{};
   s.minDropletParticles = 0;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/min_droplet_particles");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "sph/diagnostics/liquid_bodies.hpp"
 #include "sph/diagnostics/spread_and_crown.hpp"
@@ -36,38 +37,91 @@ ImpactGeometry geometry(Real d0, Real hf = 0.0, const Vec3& axis = Vec3::Zero())
   return g;
 }
 
-TEST(ContactDiameter3D, IsTheDiscDiameterWithTheMaximumAndWithinDxWithThe99thPercentile) {
-  Cloud c(Dimension::Three, kDx);
-  const Real R = 12.0 * kDx;  // a lattice point lies at r = R exactly
-  const Vec3 axis(3.0e-3, -2.0e-3, 0.0);
-  c.disc(axis, R, 0.5 * kDx);
-  c.disc(axis, R, 1.5 * kDx);
-  c.disc(axis, 1.5 * R, 2.5 * kDx);  // wider, but above the contact layer (z > 1.5 dx)
-  const Analysed a = analyse(c);
-  const ImpactGeometry g = geometry(2.0 * R, 0.0, axis);
-  OutcomeSettings maxRule;
-  maxRule.contactQuantile = 1.0;
-  EXPECT_NEAR(contactDiameter(c.view(), a.bodies, a.main, g, maxRule), 2.0 * R, 1e-9 * kDx);
-  const Real dc = contactDiameter(c.view(), a.bodies, a.main, g, OutcomeSettings{});
-  EXPECT_LE(dc, 2.0 * R + 1e-12);
-  EXPECT_GE(dc, 2.0 * R - kDx);
+// The 3-D contact diameter is the wetted front of the coverage rule (spread_and_crown.hpp).
+// On a lattice disc of radius R it sits within half a cell of R: the last fully covered
+// annulus ends at ⌊R⌋ and the interpolation places the front inside the next one. The
+// bound asserted is ± Δx on D_c (± Δx/2 on the radius).
+TEST(ContactDiameter3D, IsTheDiscDiameterWithinOneSpacing) {
+  for (const Real radiusInDx : {4.0, 8.0, 12.0, 12.5, 20.0, 31.7}) {
+    Cloud c(Dimension::Three, kDx);
+    const Real R = radiusInDx * kDx;
+    const Vec3 axis(3.0e-3, -2.0e-3, 0.0);
+    c.disc(axis, R, 0.5 * kDx);
+    c.disc(axis, R, 1.5 * kDx);
+    c.disc(axis, 1.5 * R, 2.5 * kDx);  // wider, but above the contact layer (z > 1.5 dx)
+    const Analysed a = analyse(c);
+    const ImpactGeometry g = geometry(2.0 * R, 0.0, axis);
+    const Real dc = contactDiameter(c.view(), a.bodies, a.main, g, OutcomeSettings{});
+    std::printf("R = %.1f dx: D_c - 2R = %+.3f dx\n", radiusInDx, (dc - 2.0 * R) / kDx);
+    EXPECT_NEAR(dc, 2.0 * R, kDx) << "R = " << radiusInDx << " dx";
+  }
 }
 
-TEST(ContactDiameter3D, OneStrayParticleSetsTheMaximumButNotThe99thPercentile) {
-  Cloud c(Dimension::Three, kDx);
+// What fooled the 99th percentile on a coarse 3-D impact: a radial chain of particles along
+// a lattice axis (a "spoke", linked to the lamella, so part of the main body) holds a few
+// per cent of the contact layer far out. It covers about one cell of the ~2π r/Δx of each
+// annulus it crosses, so the front moves by a few hundredths of Δx (asserted: 0.05 Δx);
+// so does a stray particle linked to the rim; a detached one does not count at all.
+TEST(ContactDiameter3D, ASpokeOrAStrayParticleDoesNotMoveTheFront) {
   const Real R = 12.0 * kDx;
-  c.disc(Vec3::Zero(), R, 0.5 * kDx);
-  c.add(Vec3(R + 1.2 * kDx, 0.0, 0.5 * kDx));  // linked to the rim (1.2 dx < 1.5 dx)
-  c.add(Vec3(3.0 * R, 0.0, 0.5 * kDx));        // detached: not the main body
+  Cloud bare(Dimension::Three, kDx);
+  bare.disc(Vec3::Zero(), R, 0.5 * kDx);
+  const Analysed ab = analyse(bare);
+  const ImpactGeometry g = geometry(2.0 * R);
+  const Real front = contactDiameter(bare.view(), ab.bodies, ab.main, g, OutcomeSettings{});
+
+  Cloud c = bare;
+  for (int k = 13; k <= 40; ++k) c.add(Vec3(k * kDx, 0.0, 0.5 * kDx));     // spoke, 28 particles
+  for (int k = 9; k <= 30; ++k) c.add(Vec3(k * kDx, k * kDx, 0.5 * kDx));   // diagonal chain: 1.41 dx links
+  c.add(Vec3(0.0, -R - 1.2 * kDx, 0.5 * kDx));                             // stray, linked to the rim
+  c.add(Vec3(3.0 * R, -3.0 * R, 0.5 * kDx));                               // detached: not the main body
   const Analysed a = analyse(c);
   ASSERT_EQ(a.bodies.count(), 2u);
+  EXPECT_NEAR(contactDiameter(c.view(), a.bodies, a.main, g, OutcomeSettings{}), front, 0.05 * kDx);
+  EXPECT_NEAR(front, 2.0 * R, kDx);
+}
+
+// A lamella with holes (every third lattice point missing: two thirds covered) and a rim
+// around a dry centre (a ring, R/2 ≤ r ≤ R) keep the front of the full disc: coverage
+// above ½ in every annulus out to the edge.
+TEST(ContactDiameter3D, AHoleyLamellaOrADryCentreKeepsTheFront) {
+  const Real R = 15.0 * kDx;
   const ImpactGeometry g = geometry(2.0 * R);
-  OutcomeSettings maxRule;
-  maxRule.contactQuantile = 1.0;
-  EXPECT_NEAR(contactDiameter(c.view(), a.bodies, a.main, g, maxRule), 2.0 * (R + 1.2 * kDx), 1e-9 * kDx);
-  const Real dc = contactDiameter(c.view(), a.bodies, a.main, g, OutcomeSettings{});
-  EXPECT_LE(dc, 2.0 * R + 1e-12);
-  EXPECT_GE(dc, 2.0 * R - kDx);
+  Cloud holey(Dimension::Three, kDx), ring(Dimension::Three, kDx);
+  for (int i = -15; i <= 15; ++i) {
+    for (int j = -15; j <= 15; ++j) {
+      const Real r = std::hypot(i, j) * kDx;
+      if (r > R * (1.0 + 1e-12)) continue;
+      if ((i + 2 * j + 90) % 3 != 0) holey.add(Vec3(i * kDx, j * kDx, 0.5 * kDx));
+      if (r >= 0.5 * R) ring.add(Vec3(i * kDx, j * kDx, 0.5 * kDx));
+    }
+  }
+  for (const Cloud* c : {&holey, &ring}) {
+    const Analysed a = analyse(*c);
+    ASSERT_EQ(a.bodies.count(), 1u);
+    EXPECT_NEAR(contactDiameter(c->view(), a.bodies, a.main, g, OutcomeSettings{}), 2.0 * R, kDx);
+  }
+}
+
+// A checkerboard sheet (lattice points with i + j even, linked diagonally at 1.41 Δx) covers
+// half of every annulus: wetted out to its edge at the default threshold ½, and with no
+// front beyond the footprint of the particle on the axis at a threshold of 0.6.
+TEST(ContactDiameter3D, TheThresholdDecidesWhetherAHalfCoveredSheetIsWetted) {
+  Cloud c(Dimension::Three, kDx);
+  for (int i = -20; i <= 20; ++i) {
+    for (int j = -20; j <= 20; ++j) {
+      if ((i + j) % 2 == 0 && std::hypot(i, j) <= 20.0) c.add(Vec3(i * kDx, j * kDx, 0.5 * kDx));
+    }
+  }
+  const Analysed a = analyse(c);
+  ASSERT_EQ(a.bodies.count(), 1u);
+  OutcomeSettings s;
+  s.contactCoverage = 0.6;  // the checkerboard covers ½ of each annulus (± lattice)
+  const Real dc = contactDiameter(c.view(), a.bodies, a.main, geometry(40 * kDx), s);
+  EXPECT_LE(dc, kDx);
+  // At the default ½ the checkerboard counts as wetted out to its edge.
+  s.contactCoverage = 0.5;
+  EXPECT_GT(contactDiameter(c.view(), a.bodies, a.main, geometry(40 * kDx), s), 30 * kDx);
 }
 
 TEST(ContactDiameter2D, IsTheWettedLengthOfAStripAboutTheAxis) {
@@ -102,12 +156,9 @@ TEST(SessileCap3D, HasTheFootprintOfTheContactLayerAndItsTopAsApex) {
   }
   const Analysed a = analyse(c);
   ASSERT_EQ(a.bodies.count(), 1u);
-  OutcomeSettings maxRule;
-  maxRule.contactQuantile = 1.0;
   const Real slice = std::sqrt(Rs * Rs - (1.5 * kDx - c0) * (1.5 * kDx - c0));
-  const Real dc = contactDiameter(c.view(), a.bodies, a.main, geometry(2 * Rs), maxRule);
-  EXPECT_LE(dc, 2.0 * slice);
-  EXPECT_GE(dc, 2.0 * slice - 2.0 * kDx);
+  const Real dc = contactDiameter(c.view(), a.bodies, a.main, geometry(2 * Rs), OutcomeSettings{});
+  EXPECT_NEAR(dc, 2.0 * slice, kDx);  // the front of the widest slice, as for a disc
   const auto apex = apexHeight(c.view(), a.bodies, a.main, geometry(2 * Rs), OutcomeSettings{});
   ASSERT_TRUE(apex);
   EXPECT_NEAR(*apex, 13.5 * kDx, 1e-12);

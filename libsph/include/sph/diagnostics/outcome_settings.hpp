@@ -36,8 +36,12 @@ struct OutcomeSettings {
   Real linkLengthFactor = 1.5;     ///< ℓ/Δx: particles closer than ℓ are linked
   Real wallContactFactor = 1.5;    ///< a body touches the wall when a particle is within this × Δx
   Real contactLayerFactor = 1.5;   ///< contact diameter uses main-body particles with z ≤ this × Δx
-  /// Quantile of r over the contact layer taken as the contact radius, in (0, 1]; 1 = max r.
+  /// 2-D: quantile of |x − x0| over the contact layer taken as the contact radius, in (0, 1];
+  /// 1 = max.
   Real contactQuantile = 0.99;
+  /// 3-D: the contact radius is where the share of the wall covered by the contact layer,
+  /// per annulus of width Δx, falls through this value for the last time; in (0, 1].
+  Real contactCoverage = 0.5;
   Real apexRadiusFactor = 1.0;     ///< apex height uses main-body particles with r < this × Δx
   Real crownClearanceFactor = 1.0; ///< crown particles have z > h_f + this × Δx (and r > D0/2)
   Real crownTopBandFactor = 1.0;   ///< D_top averages crown particles within this × Δx of the top

@@ -9,10 +9,18 @@
 
 namespace sph::diagnostics {
 
-/// Contact (wetted) diameter D_c [m]: 2 × the `contactQuantile` quantile (linear
-/// interpolation between order statistics) of r over the main-body particles with height
-/// ≤ contactLayerFactor·Δx. 0 when no main-body particle is that close to the wall.
-/// In 2-D it is the wetted length, 2 × the quantile of |x − x0|.
+/// Contact (wetted) diameter D_c [m] of the contact layer: the main-body particles with
+/// height ≤ contactLayerFactor·Δx. 0 when no main-body particle is that close to the wall.
+/// - 3-D: the wetted front. Each contact-layer particle covers its Δx × Δx footprint on the
+///   wall (rasterised on Δx/4 sub-cells, so the covered area does not depend on where the
+///   particles sit relative to the axis). Annulus k is the ring k Δx ≤ r < (k + 1) Δx. The
+///   covered share f_k of each annulus, linearly interpolated between the annuli's
+///   mid-radii (k + ½) Δx, falls through `contactCoverage` for the last time at the front
+///   radius; D_c is twice it. A lattice spoke or a stray particle beyond a lamella covers a
+///   small share of its annulus and does not move the front; holes in a lamella and a dry
+///   centre inside a rim do not pull it in while more than half of each annulus is wet.
+/// - 2-D: the wetted length, 2 × the `contactQuantile` quantile (linear interpolation
+///   between order statistics) of |x − x0|.
 Real contactDiameter(const SnapshotView& view, const LiquidBodies& bodies, const MainBody& main,
                      const ImpactGeometry& geometry, const OutcomeSettings& settings);
 
