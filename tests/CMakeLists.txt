@@ -14,7 +14,11 @@ function(sph_add_test name)
   target_link_libraries(${name} PRIVATE sph::sph ${T_LIBS} GTest::gtest_main sph_warnings)
   target_compile_definitions(${name} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread per test process: ctest -j N already fills the cores, and an
+  # oversubscribed OpenMP run waits at every barrier (a 2-D sessile test: 10 s alone, over
+  # 15 min beside one other busy process). Tests that compare thread counts set them.
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} ENVIRONMENT "OMP_NUM_THREADS=1"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(libsph)
