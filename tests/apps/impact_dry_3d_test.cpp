@@ -5,8 +5,9 @@
 //
 // What this resolution does not resolve is β_max (docs/validation.md §3, "Resolution of the
 // lamella"). A disc of the drop's volume at spread β is (2/3)(D/Δx)/β² particles thick: one
-// layer at Laan's β_max = 3.24. The lamella thins to one particle, tears at t* ≈ 2.3 (β then
-// falls to ≈ 1.4) and β_max = 2.70 is where it tore, not where spreading stopped. The bench
+// layer at Laan's β_max = 3.24. The lamella thins to one particle and tears after t* = 2.2
+// (β falls to 1.5 by t* = 2.4 and 1.1 by 2.5), so β_max = 2.70 is where it tore, not where
+// spreading stopped. The bench
 // study (sph_dry_spread_study, docs/data/dry_spread_3d.csv) follows β_max to D/Δx = 48,
 // where it approaches the correlations; that comparison lives there, not here.
 //
