@@ -532,7 +532,8 @@ class Report:
                f"{THETA_SIZE_FACTOR:g}. Angles outside the 3-D wetting calibration of the binary that ran the "
                "case are refused by the solver and listed as failed with its message (the message names the "
                "range). The 3-D wetting calibration was remeasured on 2026-12-16 and ships since 2026-12-17 "
-               "(docs/validation.md §2; range 30.4–167.9°, θ = 90° at λ = 0.523): a case of an outcome-format "
+               "(docs/validation.md §2; range 26.8–167.9° since its low-angle rows settled, θ = 90° at "
+               "λ = 0.523): a case of an outcome-format "
                "1.0 table ran with the previous table, in which θ = 90° meant λ = 0.482 (≈ 95° by today's "
                "measure) and θ = 120° meant λ = 0.22 (≈ 128°), range 39.6–134.8°.", "",
                "| D/Δx | θ [°] that ran | β_max | slope SPH [1/rad] | slope P-F [1/rad] | ratio | result |",
