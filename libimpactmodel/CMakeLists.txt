@@ -30,6 +30,7 @@ add_library(impactmodel_core STATIC
   src/fit/fitter.cpp
 )
 add_library(impactmodel::core ALIAS impactmodel_core)
+sph_add_git_commit_source(impactmodel_core impactmodel)
 target_include_directories(impactmodel_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)

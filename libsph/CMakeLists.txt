@@ -40,6 +40,7 @@ add_library(sph
   src/simulation/impact_case.cpp
 )
 add_library(sph::sph ALIAS sph)
+sph_add_git_commit_source(sph sph)
 
 # The measured surface-tension calibrations (data/calibration/*.csv) are compiled into the
 # library, so an installed solver needs no data files; editing a CSV reconfigures.
