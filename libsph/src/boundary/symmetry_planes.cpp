@@ -192,6 +192,12 @@ void SymmetryPlanes::refresh(ParticleSet& particles) const {
   });
 }
 
+void SymmetryPlanes::mirrorToGhosts(std::span<Vec3> field, std::size_t ownedFluidCount) const {
+  parallelFor(0, m_source.size(), [&](std::size_t g) {
+    field[ownedFluidCount + g] = reflectVector(field[m_source[g]], m_image[g]);
+  });
+}
+
 void SymmetryPlanes::refreshAcceleration(ParticleSet& particles) const {
   if (empty()) return;
   const std::size_t first = particles.ownedFluidCount();

@@ -268,7 +268,7 @@ Domain Simulation::unfoldedDomain() const {
 }
 
 physics::PairContext Simulation::pairContext() const {
-  return physics::PairContext{m_particles, m_search.innerList(), m_search.list(), m_domain, m_kernel, m_wallVelocity};
+  return physics::PairContext{m_particles, m_search.innerList(), m_search.list(), m_domain, m_kernel, m_wallVelocity, &m_symmetry};
 }
 
 integrator::TimeStepLimits Simulation::timeStepLimits() const {

@@ -354,7 +354,7 @@ TEST(CaseReader, RejectsUnknownNamesListingTheAllowedOnes) {
   doc = minimalCase();
   doc["numerics"]["density_diffusion"] = {{"model", "delta-sph"}};
   expectError(doc, "/numerics/density_diffusion/model",
-              {"\"delta-sph\"", "none", "molteni-colagrossi-2009", "fourtakas-2019"});
+              {"\"delta-sph\"", "none", "molteni-colagrossi-2009", "fourtakas-2019", "antuono-2010"});
   doc = minimalCase();
   doc["fluid_blocks"][0]["shape"] = "cylinder";
   expectError(doc, "/fluid_blocks/0/shape", {"\"cylinder\"", "box", "sphere", "disc"});

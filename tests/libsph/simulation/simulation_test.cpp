@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -58,8 +59,10 @@ INSTANTIATE_TEST_SUITE_P(WallTreatments, Restart, ::testing::Values("adami-2012"
                          [](const auto& paramInfo) { return paramInfo.param == "adami-2012" ? "Adami2012" : "DynamicBoundary"; });
 
 // A water column in the middle of a tank collapsing both ways: symmetric about x = 0.
-CaseConfig centralColumn(const std::string& wallTreatment, bool mirrored) {
+CaseConfig centralColumn(const std::string& wallTreatment, bool mirrored,
+                         const std::string& diffusion = "fourtakas-2019") {
   CaseConfig c = cases::damBreak2D(wallTreatment);
+  c.numerics.densityDiffusion.model = diffusion;
   c.name = "central-column-2d";
   const Real reach = std::ceil(interactionRadius(c) / c.numerics.spacing - 1e-9) * c.numerics.spacing;
   c.geometry.fluid[0].min = Vec3(mirrored ? 0.0 : -0.3, 0, 0);
@@ -72,11 +75,14 @@ CaseConfig centralColumn(const std::string& wallTreatment, bool mirrored) {
 
 // The owned particles of the mirrored run are the x > 0 half of the whole run (matched by
 // initial position), to round-off: a ghost sees the neighbourhood its source's image has.
+// Antuono's diffusion also reads each neighbour's density gradient, which a ghost (no
+// neighbour row of its own) takes from its source, reflected.
 TEST(SymmetryPlane, HalfOfASymmetricCollapseIsTheWholeCollapse) {
-  for (const std::string walls : {"adami-2012", "dynamic-boundary"}) {
-    Simulation full(centralColumn(walls, false));
-    Simulation half(centralColumn(walls, true));
-    ASSERT_EQ(2 * half.particles().ownedFluidCount(), full.particles().fluidCount()) << walls;
+  for (const auto& [walls, diffusion] : {std::pair{"adami-2012", "fourtakas-2019"}, std::pair{"dynamic-boundary", "fourtakas-2019"},
+                                        std::pair{"adami-2012", "antuono-2010"}}) {
+    Simulation full(centralColumn(walls, false, diffusion));
+    Simulation half(centralColumn(walls, true, diffusion));
+    ASSERT_EQ(2 * half.particles().ownedFluidCount(), full.particles().fluidCount()) << walls << " " << diffusion;
     ASSERT_GT(half.particles().ghostCount(), 0u);
     auto key = [](const Vec3& x) { return std::make_pair(std::lround(x.x() * 1e6), std::lround(x.y() * 1e6)); };
     std::map<std::pair<long, long>, std::int64_t> idAt;
@@ -94,10 +100,10 @@ TEST(SymmetryPlane, HalfOfASymmetricCollapseIsTheWholeCollapse) {
     for (std::size_t i = 0; i < half.particles().ownedFluidCount(); ++i) {
       const std::size_t j = fullIndex.at(fullIdOf.at(half.particles().id()[i]));
       worst = std::max(worst, (half.particles().x()[i] - full.particles().x()[j]).norm());
-      EXPECT_NEAR(half.particles().rho()[i], full.particles().rho()[j], 1e-9 * 1000.0) << walls;
+      EXPECT_NEAR(half.particles().rho()[i], full.particles().rho()[j], 1e-9 * 1000.0) << walls << " " << diffusion;
     }
-    EXPECT_LT(worst, 1e-9 * 0.02) << walls << ": largest position difference " << worst << " m";
-    EXPECT_EQ(half.stepCount(), full.stepCount()) << walls;
+    EXPECT_LT(worst, 1e-9 * 0.02) << walls << " " << diffusion << ": largest position difference " << worst << " m";
+    EXPECT_EQ(half.stepCount(), full.stepCount()) << walls << " " << diffusion;
   }
 }
 

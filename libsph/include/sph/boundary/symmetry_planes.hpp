@@ -21,6 +21,7 @@
 /// neighbourhood, and the set stays valid for as long as the neighbour list (skin/2 of
 /// travel per particle). The set is rebuilt whenever the neighbour list is.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sph/core/types.hpp"
@@ -58,6 +59,9 @@ class SymmetryPlanes {
   void rebuildGhosts(ParticleSet& particles);
   /// Copies position, velocity, acceleration, ρ, dρ/dt and p from each ghost's source, reflected.
   void refresh(ParticleSet& particles) const;
+  /// Sets each ghost's entry of a per-fluid-particle vector field (indexed like the fluid,
+  /// ghosts at [ownedFluidCount, ownedFluidCount + ghosts)) to its source's, reflected.
+  void mirrorToGhosts(std::span<Vec3> field, std::size_t ownedFluidCount) const;
   /// Copies only the acceleration (after an acceleration evaluation, which skips ghost rows).
   void refreshAcceleration(ParticleSet& particles) const;
 

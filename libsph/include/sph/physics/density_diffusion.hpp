@@ -80,6 +80,37 @@ class Fourtakas2019DensityDiffusion final : public DensityRateTerm {
   Vec3 m_g;
 };
 
+/// Density diffusion of Antuono, Colagrossi, Marrone & Molteni (2010) @cite Antuono2010
+/// (the δ-SPH scheme): the Molteni–Colagrossi term with the density difference corrected by
+/// the renormalised density gradients of both particles,
+///   ψ_ab = (ρ_a − ρ_b) − ½ (⟨∇ρ⟩_a + ⟨∇ρ⟩_b)·r_ab,
+///   ⟨∇ρ⟩_a = L_a Σ_b V_b (ρ_b − ρ_a) ∇_a W_ab,  L_a = [Σ_b V_b (x_b − x_a) ⊗ ∇_a W_ab]⁻¹,
+/// fluid–fluid pairs only. ψ vanishes for any linear density field, so a fluid at rest keeps
+/// whatever density gradient holds it there: the hydrostatic one, and the one the pair force's
+/// cohesion and wall adhesion set up in a thin film or a lamella. The Molteni–Colagrossi term
+/// diffuses the latter away; on an Adami wall a two-layer film then creeps towards the wall
+/// and its vertical breathing mode grows until the film flies apart (docs/validation.md,
+/// "Thin films at rest"). L_a is inverted on the directions the neighbourhood resolves
+/// (eigenvalues above 10⁻³ of the largest): a particle with a one-sided or planar
+/// neighbourhood gets the gradient along the resolved directions only. One extra neighbour
+/// sweep a step (the gradients); mirror ghosts take their sources' gradients, reflected.
+class Antuono2010DensityDiffusion final : public DensityRateTerm {
+ public:
+  Antuono2010DensityDiffusion(Real delta, Real h, Real c0) : m_coefficient(2.0 * delta * h * c0), m_eta(0.01 * h * h) {}
+  std::string name() const override { return "antuono-2010"; }
+  void addDensityRate(const PairContext& ctx, std::size_t count, std::span<Real> drho) const override;
+
+  Real coefficient() const { return m_coefficient; }
+  Real eta() const { return m_eta; }
+  /// The renormalised density gradients of the last evaluation [kg/m⁴], one per fluid particle.
+  std::span<const Vec3> densityGradients() const { return m_gradient; }
+
+ private:
+  Real m_coefficient;
+  Real m_eta;
+  mutable std::vector<Vec3> m_gradient;  // scratch of addDensityRate (one term per simulation)
+};
+
 /// Names of the density-diffusion models ("none" first), for input checking and docs.
 std::vector<std::string> densityDiffusionNames();
 

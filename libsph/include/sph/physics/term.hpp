@@ -11,6 +11,10 @@
 #include "sph/neighbours/neighbour_search.hpp"
 #include "sph/particles/particle_set.hpp"
 
+namespace sph::boundary {
+class SymmetryPlanes;
+}
+
 namespace sph::physics {
 
 /// What a term sees during one evaluation. `wallVelocity[w]` is the velocity a wall
@@ -26,6 +30,9 @@ struct PairContext {
   const Domain& domain;
   const kernel::Kernel& kernel;
   std::span<const Vec3> wallVelocity;
+  /// The run's mirror planes (null or empty without), for a term whose per-particle scratch
+  /// its ghosts must see (a ghost has no neighbour row of its own).
+  const boundary::SymmetryPlanes* symmetry = nullptr;
 
   /// Velocity of particle j as the viscous term sees it [m/s].
   const Vec3& viscousVelocity(std::size_t j) const {
