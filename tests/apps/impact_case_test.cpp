@@ -95,10 +95,10 @@ TEST(ImpactCase, LateralAxesArePeriodicAndWideEnoughForTheSpread) {
 
 TEST(ImpactCase, WetWallFilmIsWholeLayersAtRestAndSetsTheCrownWidth) {
   ImpactSpec s = spec2D();
-  s.filmThickness = 2.2e-4;  // 2.2 Δx → 2 layers
+  s.filmThickness = 5.2e-4;  // 5.2 Δx → 5 layers
   const sph::ImpactCase c = sph::buildImpactCase(s);
-  EXPECT_EQ(c.filmLayers, 2);
-  EXPECT_NEAR(c.filmThickness, 2.0e-4, 1e-15);
+  EXPECT_EQ(c.filmLayers, 5);
+  EXPECT_NEAR(c.filmThickness, 5.0e-4, 1e-15);
   EXPECT_NEAR(c.groups.delta, c.filmThickness / c.effectiveDiameter, 1e-15);
   ASSERT_EQ(c.config.geometry.fluid.size(), 2u);
   EXPECT_TRUE(c.config.geometry.fluid[1].velocity.isZero());
@@ -150,7 +150,7 @@ TEST(ImpactCase, MirrorSymmetrySimulatesTheQuarterBetweenPlanesAtZeroAndTheHalfW
   ImpactSpec s = spec2D();
   s.dimension = Dimension::Three;
   s.resolution = 16;
-  s.filmThickness = 2.0e-4;
+  s.filmThickness = 6.25e-4;  // 5 layers, the least the pair force's range allows
   s.mirrorSymmetry = true;
   const sph::ImpactCase c = sph::buildImpactCase(s);
   ASSERT_EQ(c.mirrorAxes, (std::vector<int>{0, 1}));
@@ -194,6 +194,35 @@ TEST(ImpactCase, MirrorSymmetrySimulatesTheQuarterBetweenPlanesAtZeroAndTheHalfW
   oblique2D.mirrorSymmetry = true;
   oblique2D.impactAngle = sph::kPi / 6;
   EXPECT_EQ(errorPath([&] { (void)sph::buildImpactCase(oblique2D); }), "/symmetry");
+}
+
+// With the pair force a film thinner than its range H = 5 Δx is refused when the case is built
+// (docs/validation.md, "Thin films at rest"): the message names the layers needed and the
+// thickness or resolution that gives them. Without surface tension there is no such range.
+TEST(ImpactCase, AFilmThinnerThanThePairForceRangeIsRefusedWithTheLayersItNeeds) {
+  ImpactSpec s = spec2D();
+  s.filmThickness = 2.0e-4;  // 2 layers of Δx = 0.1 mm
+  EXPECT_NO_THROW(sph::validate(s));  // the inputs alone are in range
+  try {
+    (void)sph::buildImpactCase(s);
+    ADD_FAILURE() << "a 2-layer film was accepted";
+  } catch (const sph::ConfigError& e) {
+    EXPECT_EQ(e.path(), "/film_thickness");
+    const std::string what = e.what();
+    for (const char* part : {"at least 5 particle layers", "got 0.0002 m = 2 layer(s)", "film_thickness >= 0.0005 m",
+                             "resolution >= 45"}) {
+      EXPECT_NE(what.find(part), std::string::npos) << part << " not in: " << what;
+    }
+  }
+  s.filmThickness = 4.6e-4;  // rounds to 5 layers
+  EXPECT_EQ(sph::buildImpactCase(s).filmLayers, 5);
+  s.filmThickness = 2.0e-4;
+  s.resolution = 45;  // the resolution the message suggests
+  EXPECT_EQ(sph::buildImpactCase(s).filmLayers, 5);
+  ImpactSpec dry = spec2D();
+  dry.liquid.surfaceTension = 0.0;
+  dry.filmThickness = 2.0e-4;
+  EXPECT_EQ(sph::buildImpactCase(dry).filmLayers, 2);
 }
 
 TEST(ImpactCase, BadInputsNameTheirField) {

@@ -58,11 +58,13 @@ TEST(DryWallImpact2D, SpreadAndApexHistoryMatchTheSavedAnswer) {
 
 // Wet wall, above the splash threshold of Cossali et al. (1997): water, D = 2 mm, U = 3 m/s
 // on h_f = 0.2 mm (δ = 0.1), K = 2668 > K_c = 2306. A crown must form: H_c,max > 0.1 D0
-// (outcomes.md, "Regimes"), rising above the film, with a base wider than the drop.
+// (outcomes.md, "Regimes"), rising above the film, with a base wider than the drop. At
+// D/Δx = 50 the film is 5 layers, the least the pair force's range H = 5 Δx allows.
 TEST(WetWallImpact2D, AboveTheCossaliThresholdACrownForms) {
   ImpactSpec s = dryWall2D();
   s.name = "wet-wall-2d";
   s.speed = 3.0;
+  s.resolution = 50;
   s.filmThickness = 2.0e-4;
   s.endTimeStar = 1.0;
   const ImpactRun run = runCase(s);

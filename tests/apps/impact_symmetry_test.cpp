@@ -83,7 +83,7 @@ TEST(MirrorSymmetry, HalfOfA2DDryImpactGivesTheWholeImpact) { expectSameSeries(w
 TEST(MirrorSymmetry, HalfOfA2DWetImpactGivesTheWholeImpact) {
   ImpactSpec s = water2D();
   s.speed = 3.0;
-  s.filmThickness = 2.0e-4;
+  s.filmThickness = 5.0e-4;  // 5 layers: the least the pair force's range allows
   expectSameSeries(s);
 }
 

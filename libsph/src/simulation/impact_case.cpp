@@ -70,6 +70,32 @@ Real yarinWeissCoefficient(Real delta) { return std::pow(2.0 / (3.0 * delta), 0.
 
 Real cossaliSplashThreshold(Real delta) { return 2100.0 + 5880.0 * std::pow(delta, 1.44); }
 
+// With the pair force a film must be at least as thick as the force's range H: liquid within
+// H of both the wall and the free surface is never bulk liquid (its cohesion, the σ and θ the
+// calibrations hold for, are not those of the liquid), and such a film does not stay at rest
+// on the wall. Measured with bench/validation/film_at_rest.cpp (docs/validation.md, "Thin
+// films at rest"): 2-layer films fly apart after 8–46 τ_Δx at every angle, 3- and 4-layer ones
+// after 69–159 τ_Δx at 30°, 5 and 6 layers stay below 0.1 m/s for 256 τ_Δx (2-D, H = 5 Δx).
+namespace {
+void requireFilmThickerThanThePairForceRange(const ImpactSpec& s, Real dx, long layers) {
+  if (!(s.liquid.surfaceTension > 0.0)) return;
+  const Real rangeRatio = s.numerics.surfaceTension.rangeRatio;
+  const long needed = static_cast<long>(std::ceil(rangeRatio - 1e-9));
+  if (layers >= needed) return;
+  // round(h_f/Δx) ≥ n ⇔ h_f/Δx ≥ n − ½ ⇔ D/Δx ≥ (n − ½) D/h_f; the integer resolution
+  // suggested is checked with the builder's own rounding.
+  Real resolutionNeeded = std::ceil((static_cast<Real>(needed) - 0.5) * s.diameter / s.filmThickness - 1e-9);
+  while (std::lround(s.filmThickness / (s.diameter / resolutionNeeded)) < needed) resolutionNeeded += 1.0;
+  throw ConfigError("/film_thickness",
+                    "must hold at least " + std::to_string(needed) + " particle layers with surface tension (the pair " +
+                        "force's range H = " + num(rangeRatio) + " dx = " + num(rangeRatio * dx) +
+                        " m at this resolution: a thinner film is never bulk liquid and does not stay at rest on the "
+                        "wall, docs/validation.md \"Thin films at rest\"), got " + num(s.filmThickness) + " m = " +
+                        std::to_string(layers) + " layer(s) of dx = " + num(dx) + " m; use film_thickness >= " +
+                        num(static_cast<Real>(needed) * dx) + " m or resolution >= " + num(resolutionNeeded));
+}
+}  // namespace
+
 void validate(const ImpactSpec& s) {
   require(s.diameter > 0.0 && std::isfinite(s.diameter), "/diameter", "> 0 [m]", s.diameter);
   require(s.speed > 0.0 && std::isfinite(s.speed), "/speed", "> 0 [m/s]", s.speed);
@@ -104,8 +130,21 @@ void validate(const ImpactSpec& s) {
   }
 }
 
-ImpactCase buildImpactCase(const ImpactSpec& spec) {
+namespace {
+ImpactCase buildCase(const ImpactSpec& spec, bool checkFilmLayers);
+}  // namespace
+
+ImpactCase buildImpactCase(const ImpactSpec& spec) { return buildCase(spec, true); }
+
+namespace {
+ImpactCase buildCase(const ImpactSpec& spec, bool checkFilmLayers) {
   validate(spec);
+  // A property of the discretisation, not of the inputs alone (like the calibration ranges
+  // below): refused when the case is built, so a batch runs its other cases.
+  if (checkFilmLayers && spec.filmThickness > 0.0) {
+    const Real dx = spec.diameter / spec.resolution;
+    requireFilmThickerThanThePairForceRange(spec, dx, std::lround(spec.filmThickness / dx));
+  }
   ImpactCase c;
   c.spec = spec;
   const Dimension dim = spec.dimension;
@@ -298,6 +337,37 @@ ImpactCase buildImpactCase(const ImpactSpec& spec) {
   diagnostics::validate(c.geometry);
   c.originByBlock = {diagnostics::LiquidOrigin::Drop, diagnostics::LiquidOrigin::Film};
   return c;
+}
+
+}  // namespace
+
+CaseConfig filmAtRest(const ImpactSpec& spec, int halfCells, Real endTime, Real outputInterval) {
+  if (!(spec.filmThickness > 0.0)) throw ConfigError("/film_thickness", "must be > 0 [m] for a film at rest, got 0");
+  if (halfCells < 1) throw ConfigError("/half_cells", "must be >= 1, got " + std::to_string(halfCells));
+  ImpactSpec whole = spec;
+  whole.mirrorSymmetry = false;
+  // Films of any thickness: this case is how the least thickness buildImpactCase() accepts
+  // was measured.
+  const ImpactCase impact = buildCase(whole, false);
+  CaseConfig cfg = impact.config;
+  cfg.name = spec.name + "-film-at-rest";
+  cfg.description = "the film of a wet-wall impact alone, at rest (sph::filmAtRest)";
+  const int vertical = toInt(spec.dimension) - 1;
+  const Real W = halfCells * impact.spacing;
+  cfg.geometry.fluid.erase(cfg.geometry.fluid.begin());  // the drop; the film is left
+  auto& domain = cfg.geometry.domain;
+  for (int a = 0; a < vertical; ++a) {
+    domain.min[a] = -W;
+    domain.max[a] = W;
+    domain.periodic[static_cast<std::size_t>(a)] = true;
+    for (auto& block : cfg.geometry.fluid) block.min[a] = -W, block.max[a] = W;
+    for (auto& wall : cfg.geometry.walls) wall.min[a] = -W, wall.max[a] = W;
+  }
+  // Room above the film for what a film that does not stay at rest throws up.
+  domain.max[vertical] = impact.filmThickness + 0.5 * spec.diameter;
+  cfg.run.endTime = endTime;
+  cfg.run.outputInterval = outputInterval;
+  return cfg;
 }
 
 long runImpact(const ImpactCase& impact, diagnostics::ImpactOutcomeAccumulator& outcome,

@@ -144,9 +144,23 @@ struct ImpactCase {
 /// - Lateral axes periodic, half-width W = D0 (1 + 1.5 r), r = the largest expected radius
 ///   of wetted liquid in D0: max(β_Laan/2, Yarin–Weiss R/D0 at t*_end on a film, 1), rounded
 ///   up to whole Δx; the domain top leaves 2 U t_end + D0 above the drop's top.
+/// - With surface tension a film must hold at least range_ratio (5) whole layers: thinner, it
+///   is never bulk liquid and does not stay at rest (filmAtRest(), docs/validation.md "Thin
+///   films at rest"); refused with "/film_thickness" naming the thickness and the resolution
+///   that would do.
 /// @throws ConfigError naming the field ("/resolution", "/film_thickness", ...) when inputs
 ///   are out of range or inconsistent.
 ImpactCase buildImpactCase(const ImpactSpec& spec);
+
+/// The film of a wet impact alone, at rest: buildImpactCase(spec)'s case without the drop, on
+/// a periodic patch of 2 halfCells Δx along each lateral axis (no mirror planes), run for
+/// `endTime` [s] with outputs every `outputInterval` [s]. Every numeric of the impact is kept
+/// (Δx, c0, the wall's λ, the pair-force range, density diffusion, wall treatment, gravity),
+/// so a film that does not stay at rest here would not stay at rest under the drop either
+/// (docs/validation.md, "Thin films at rest"). Films thinner than the pair force's range are
+/// built too (buildImpactCase() refuses them): this case is how that limit was measured.
+/// @throws ConfigError as buildImpactCase() otherwise, and "/film_thickness" for a dry spec.
+CaseConfig filmAtRest(const ImpactSpec& spec, int halfCells, Real endTime, Real outputInterval);
 
 /// Checks every field's range. @throws ConfigError "/<field>: must be ..., got ...".
 void validate(const ImpactSpec& spec);
