@@ -1,6 +1,7 @@
 // Impact scenarios from physical inputs, the impact block and batch-file readers (issue 4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -223,6 +224,63 @@ TEST(ImpactCase, AFilmThinnerThanThePairForceRangeIsRefusedWithTheLayersItNeeds)
   dry.liquid.surfaceTension = 0.0;
   dry.filmThickness = 2.0e-4;
   EXPECT_EQ(sph::buildImpactCase(dry).filmLayers, 2);
+}
+
+// sph::filmAtRest: the film of the impact alone on a periodic patch, every numeric kept, and
+// thin films built too (it is how the least film thickness was measured).
+TEST(FilmAtRest, IsTheImpactsFilmAloneOnAPeriodicPatch) {
+  ImpactSpec s = spec2D();
+  s.dimension = Dimension::Three;
+  s.resolution = 16;
+  s.filmThickness = 2.5e-4;  // 2 layers: refused for an impact, built here
+  s.mirrorSymmetry = true;   // dropped: the patch is periodic
+  const sph::CaseConfig c = sph::filmAtRest(s, 8, 1e-3, 1e-4);
+  ASSERT_EQ(c.geometry.fluid.size(), 1u);  // the film, no drop
+  EXPECT_TRUE(c.geometry.symmetryPlanes.empty());
+  EXPECT_TRUE(c.geometry.domain.periodic[0] && c.geometry.domain.periodic[1]);
+  const Real dx = s.diameter / s.resolution;
+  EXPECT_NEAR(c.geometry.domain.max.x() - c.geometry.domain.min.x(), 16 * dx, 1e-15);
+  EXPECT_NEAR(c.geometry.fluid[0].max.z(), 2 * dx, 1e-15);
+  const sph::InitialState init = sph::initialStateFromGeometry(c);
+  EXPECT_EQ(init.particles.fluidCount(), 16u * 16u * 2u);
+  // The impact's numerics: the same sound speed and wall adhesion angle as the impact builds.
+  ImpactSpec thick = s;
+  thick.filmThickness = 6.25e-4;
+  thick.mirrorSymmetry = false;
+  const sph::ImpactCase impact = sph::buildImpactCase(thick);
+  EXPECT_DOUBLE_EQ(c.fluid.soundSpeed, impact.config.fluid.soundSpeed);
+  EXPECT_EQ(c.geometry.walls.at(0).contactAngle, impact.config.geometry.walls.at(0).contactAngle);
+  EXPECT_EQ(c.numerics.densityDiffusion.model, impact.config.numerics.densityDiffusion.model);
+  EXPECT_DOUBLE_EQ(c.run.endTime, 1e-3);
+  ImpactSpec dry = s;
+  dry.filmThickness = 0.0;
+  EXPECT_EQ(errorPath([&] { (void)sph::filmAtRest(dry, 8, 1e-3, 1e-4); }), "/film_thickness");
+}
+
+// The measurement behind the film rule, kept in the suite (docs/validation.md "Thin films at
+// rest"): the film of a 2-D water impact at D/Δx = 20 on a 90° wall, alone. Two layers fly
+// apart (measured: past 0.1 m/s at 13 τ_Δx = 1.5 ms, diverged at 3.6–4.0 ms); five layers
+// stay at rest (largest speed 0.020 m/s over 30 ms). Criterion: 0.1 m/s, within 5 ms and
+// over 10 ms (85 τ_Δx).
+Real largestSpeedOfTheFilmAlone(int layers, Real endTime) {
+  ImpactSpec s = spec2D();
+  s.filmThickness = layers * s.diameter / s.resolution;
+  sph::Simulation sim(sph::filmAtRest(s, 32, endTime, endTime / 50));
+  Real largest = 0.0;
+  try {
+    for (int k = 1; k <= 50; ++k) {
+      sim.advanceTo(k * endTime / 50);
+      largest = std::max(largest, sim.stats().maxSpeed);
+    }
+  } catch (const sph::NumericalError&) {
+    return 1e9;  // flew apart: a particle left the domain
+  }
+  return largest;
+}
+
+TEST(FilmAtRest, TwoLayersFlyApartFiveLayersStayAtRest) {
+  EXPECT_GT(largestSpeedOfTheFilmAlone(2, 5e-3), 0.1);
+  EXPECT_LT(largestSpeedOfTheFilmAlone(5, 10e-3), 0.1);
 }
 
 TEST(ImpactCase, BadInputsNameTheirField) {
