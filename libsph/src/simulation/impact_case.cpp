@@ -74,8 +74,10 @@ Real cossaliSplashThreshold(Real delta) { return 2100.0 + 5880.0 * std::pow(delt
 // H of both the wall and the free surface is never bulk liquid (its cohesion, the σ and θ the
 // calibrations hold for, are not those of the liquid), and such a film does not stay at rest
 // on the wall. Measured with bench/validation/film_at_rest.cpp (docs/validation.md, "Thin
-// films at rest"): 2-layer films fly apart after 8–46 τ_Δx at every angle, 3- and 4-layer ones
-// after 69–159 τ_Δx at 30°, 5 and 6 layers stay below 0.1 m/s for 256 τ_Δx (2-D, H = 5 Δx).
+// films at rest"; H = 5 Δx, τ_Δx = √(ρΔx³/σ)): 2-layer films fly apart after 7–46 τ_Δx at
+// every angle (2-D and 3-D); at 30° 3- and 4-layer ones after 54–159 τ_Δx; at 60–150° 5 and 6
+// layers stay below 0.1 m/s for 256–362 τ_Δx. Necessary, not sufficient, on strongly wetting
+// walls: at 30° a 5-layer 2-D film at D/Δx = 40 failed after 102 τ_Δx.
 namespace {
 void requireFilmThickerThanThePairForceRange(const ImpactSpec& s, Real dx, long layers) {
   if (!(s.liquid.surfaceTension > 0.0)) return;
