@@ -214,6 +214,12 @@ class ModelSection:
             args += ["--hold-out", ",".join(c.name for c in self.held)]
         self.log = self.run(args, "impact-fit")
         self.spec = json.loads(self.model_path.read_text())
+        # One committed campaign model: the file (and side folder) of a coarser level fitted
+        # before goes once the level fitted moves up.
+        for old in self.models.glob("dropwall_fit_campaign_res*.json"):
+            if old != self.model_path:
+                old.unlink()
+                shutil.rmtree(old.with_suffix(""), ignore_errors=True)
         with (self.side / "points.csv").open() as f:
             self.points = list(csv.DictReader(f))
         # libimpactmodel/scripts/plot_fit.py's parity plots, in this process (matplotlib is loaded).

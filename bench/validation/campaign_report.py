@@ -142,10 +142,27 @@ def fmt(x, digits=4):
     return f"{x:.{digits}g}"
 
 
+def grouped_failures(cases):
+    """[(state, [names])] of the failed cases, one entry per distinct failure (the film rule
+    refuses a whole series with one message), in the order of first appearance."""
+    groups = {}
+    for c in cases:
+        if not c.ok and c.status != "pending":
+            groups.setdefault(c.state(), []).append(c.name)
+    return list(groups.items())
+
+
+def named(names):
+    return names[0] if len(names) == 1 else f"{len(names)} cases ({', '.join(names)})"
+
+
 def summarise(cases):
-    """The cases without an outcome, briefly: how many have not run, and each failure."""
+    """The cases without an outcome, briefly: how many have not run, and each distinct
+    failure once with the cases it hit (messages cut at 160 characters; the "Failed cases"
+    list of the page has them whole)."""
     pending = [c for c in cases if c.status == "pending"]
-    failed = [f"{c.name}: {c.state()}" for c in cases if not c.ok and c.status != "pending"]
+    cut = lambda m: m if len(m) <= 160 else m[:159] + "…"  # noqa: E731
+    failed = [f"{named(names)}: {cut(state)}" for state, names in grouped_failures(cases)]
     return ([f"{len(pending)} case(s) not run"] if pending else []) + failed
 
 
@@ -265,6 +282,16 @@ class Case:
             return "not run"
         msg = (self.row.get("message") or "").replace("|", "/").replace("\n", " ")
         return f"failed ({self.status}): {msg}"
+
+    def brief_state(self):
+        """state() for a per-case table cell: the message up to its first parenthesis (the
+        page's "Failed cases" list has it whole)."""
+        st = self.state()
+        if st is None or st == "not run":
+            return st
+        head, _, msg = st.partition("): ")
+        short = msg.split(" (")[0]
+        return f"{head}): {short}{' …' if short != msg else ''}"
 
 
 def read_folder(folder):
@@ -458,7 +485,7 @@ class Report:
             per = []
             for c in self.dry(L):
                 target = self.beta_target_case(c)
-                st = c.state()
+                st = c.brief_state()
                 if st:
                     md.append(f"| {c.name} | {L} | {fmt(c['We'])} | {fmt(c['Re'])} | {fmt(c['Oh'], 3)} | – | – | – "
                               f"| {fmt(c['beta_laan'], 3)} | – | – | – | – | – | {st} |")
@@ -503,7 +530,7 @@ class Report:
         for L in self.levels:
             per = []
             for c in self.dry(L):
-                st = c.state()
+                st = c.brief_state()
                 if st:
                     md.append(f"| {c.name} | {L} | – | – | – | {st} |")
                     if not c.refused:
@@ -644,7 +671,7 @@ class Report:
         for L in self.levels:
             per_n, per_c = [], []
             for c in self.wet(L):
-                st = c.state()
+                st = c.brief_state()
                 if st:
                     md.append(f"| {c.name} | {L} | {fmt(c['delta'], 3)} | – | – | – | – | – | – | {st} | {st} |")
                     if not c.refused:
@@ -1090,8 +1117,9 @@ class Report:
                       f"{sum(c.status == 'pending' for c in cs)} | {sum(c.status not in ('ok', 'pending') for c in cs)} |")
         failed = [c for c in self.cases if c.status not in ("ok", "pending")]
         if failed:
-            md += ["", "Failed cases (recorded by sph-batch with the solver's message):", ""]
-            md += [f"- D/Δx = {c.level}, {c.name}: {c.state()}" for c in failed]
+            md += ["", "Failed cases (recorded by sph-batch with the solver's message; one line per level and message):", ""]
+            for L in self.levels:
+                md += [f"- D/Δx = {L}, {named(names)}: {state}" for state, names in grouped_failures(self.by_level[L])]
         return md + [""]
 
     def ordered_targets(self):
@@ -1123,10 +1151,13 @@ class Report:
         return md
 
     def refused_rows(self):
+        """One row per level and refusal message (a series refused by one rule is one row)."""
         for L in self.levels:
-            for c in self.by_level[L]:
-                if c.refused:
-                    self.add(f"case accepted by the solver: {c.name}", "–", L, Verdict(c.state(), "refused"))
+            refused = [c for c in self.by_level[L] if c.refused]
+            for state, names in grouped_failures(refused):
+                subject = names[0] if len(names) == 1 else f"{names[0]} and {len(names) - 1} more"
+                self.add(f"case accepted by the solver: {subject}", "–", L,
+                         Verdict(state, "refused" if len(names) == 1 else "refused: " + ", ".join(names)))
 
     def write(self):
         self.beta_max()

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "impactmodel/core/error.hpp"
 #include "impactmodel/fit/fitter.hpp"
@@ -137,9 +138,21 @@ TEST(RealTableFit, CommittedTwoDimensionalModelLoadsAndPassesItsCheckPoints) {
 // bench/validation/run_campaign.sh): its check points, its held-out fifth, and that a refit of
 // the table it names (a byte copy beside it) with the hold-out list it records gives it again
 // (to 1e-6: another build may round the Levenberg–Marquardt steps differently).
+// The level fitted moves up as the campaign runs, so the committed file is found by name:
+// data/models/dropwall_fit_campaign_res<L>.json (exactly one).
+std::string committedCampaignModel(const std::string& root) {
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::directory_iterator(root + "/data/models")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("dropwall_fit_campaign_res", 0) == 0 && e.path().extension() == ".json") found.push_back(e.path().string());
+  }
+  EXPECT_EQ(found.size(), 1u) << "expected one data/models/dropwall_fit_campaign_res<L>.json";
+  return found.empty() ? std::string() : found.front();
+}
+
 TEST(RealTableFit, CommittedCampaignModelPassesItsCheckPointsHoldsOutAFifthAndRefitsToItself) {
   const std::string root = IM_PROJECT_SOURCE_DIR;
-  const std::string path = root + "/data/models/dropwall_fit_campaign_res16.json";
+  const std::string path = committedCampaignModel(root);
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const ModelSpec spec = io::readModelFile(path);
   EXPECT_EQ(spec.family, "dropwall-fit");
