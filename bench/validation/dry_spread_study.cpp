@@ -33,17 +33,6 @@
 #include "sph/simulation/impact_case.hpp"
 #include "sph/simulation/simulation.hpp"
 
-namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream list(text);
-  for (std::string item; std::getline(list, item, ',');) out.push_back(item);
-  return out;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr, "usage: %s TABLE LAMBDA|table[,...] D/DX[,...] [U] [STATES_DIR]\n", argv[0]);
@@ -56,8 +45,8 @@ int main(int argc, char** argv) {
                                  "U,resolution,lambda,beta_max,t_star_max,beta_max_reached,beta_laan,"
                                  "layers_at_max,t_star_breakup,bodies_at_max,steps,wall_s",
                                  3);
-  for (const std::string& resolutionText : splitList(argv[3])) {
-    for (const std::string& lambdaText : splitList(argv[2])) {
+  for (const std::string& resolutionText : sph::bench::splitCommas(argv[3])) {
+    for (const std::string& lambdaText : sph::bench::splitCommas(argv[2])) {
       const std::string key = sph::bench::ResumableCsv::key(speedText, resolutionText, lambdaText);
       if (table.done(key)) continue;
       sph::ImpactSpec s;

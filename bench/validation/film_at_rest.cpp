@@ -35,13 +35,6 @@
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream list(text);
-  for (std::string item; std::getline(list, item, ',');) out.push_back(item);
-  return out;
-}
-
 constexpr double kSpeedLimit = 0.1;  // [m/s]: a film at rest that moves this fast is not at rest
 
 }  // namespace
@@ -62,9 +55,9 @@ int main(int argc, char** argv) {
                                  "dimension,resolution,layers,theta_deg,diffusion,U,end_ms,dx,h_f,c0,H_over_dx,tau_dx,"
                                  "t_unstable,t_unstable_over_tau,t_diverged,u_max_first,u_max,u_end,steps,wall_s",
                                  7);
-  for (const std::string& diffusion : splitList(argv[6])) {
-    for (const std::string& thetaText : splitList(argv[5])) {
-      for (const std::string& layersText : splitList(argv[4])) {
+  for (const std::string& diffusion : sph::bench::splitCommas(argv[6])) {
+    for (const std::string& thetaText : sph::bench::splitCommas(argv[5])) {
+      for (const std::string& layersText : sph::bench::splitCommas(argv[4])) {
         const std::string key =
             sph::bench::ResumableCsv::key(dimText, resolutionText, layersText, thetaText, diffusion, speedText, endText);
         if (table.done(key)) continue;

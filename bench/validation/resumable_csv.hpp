@@ -9,8 +9,18 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace sph::bench {
+
+/// The comma-separated items of `text`: a CSV line's cells, or a command-line list such as
+/// "16,24,32" (no quoting: the tables and lists of these reports hold none).
+inline std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
 
 class ResumableCsv {
  public:

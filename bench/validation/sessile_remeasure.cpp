@@ -18,16 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "resumable_csv.hpp"
 #include "sph/simulation/validation_checks.hpp"
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  return cells;
-}
 
 // sample → positions, from a states file; empty if there is none.
 std::map<int, std::vector<sph::Vec3>> readStates(const std::filesystem::path& file) {
@@ -62,7 +56,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: empty or missing\n", table.c_str());
     return 1;
   }
-  const std::vector<std::string> columns = split(header);
+  const std::vector<std::string> columns = sph::bench::splitCommas(header);
   const bool capillarity = !columns.empty() && columns[0] == "check";
   const std::size_t keyColumns = capillarity ? 3 : 4, resolutionColumn = 1;
   std::size_t angleColumn = columns.size();
@@ -77,7 +71,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> out{header};
   int changed = 0, missing = 0;
   for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells = split(line);
+    std::vector<std::string> cells = sph::bench::splitCommas(line);
     if (cells.size() <= angleColumn || (capillarity && cells[0] != "sessile_angle") ||
         std::isnan(std::stod(cells[angleColumn]))) {
       out.push_back(line);
