@@ -362,8 +362,8 @@ int run(const Options& opt, Scheduler& sched) {
 
   // What is left to run: cases without an "ok" record (resume), in batch order.
   std::vector<std::size_t> todo;
-  double totalCost = 0;
-  std::vector<double> cost(batch.cases.size(), 1.0);
+  // A case that cannot be built costs nothing: it is recorded invalid in milliseconds.
+  std::vector<double> cost(batch.cases.size(), 0.0);
   for (const auto& c : batch.cases) {
     try {
       cost[c.index] = costOf(sph::buildImpactCase(c.spec));
@@ -372,7 +372,6 @@ int run(const Options& opt, Scheduler& sched) {
     const auto rec = sph::app::loadRecord(dir, c);
     if (rec && (*rec)["row"].value("status", "") == "ok") continue;
     todo.push_back(c.index);
-    totalCost += cost[c.index];
   }
   std::vector<std::optional<json>> cache;  // rank 0's records
   if (root) {
@@ -400,13 +399,16 @@ int run(const Options& opt, Scheduler& sched) {
     sph::app::storeRecord(dir, c, rec);
     ++ran;
     doneCost += cost[c.index];
-    // Time left: this rank's throughput (cost per second) applied to what no rank has taken.
+    // Time left: this rank's throughput (cost per second) applied to what no rank has taken;
+    // unknown until this rank has run a case that could be built (invalid ones cost nothing).
     const double elapsed = seconds(start);
-    const double rate = doneCost / std::max(elapsed, 1e-9) * sched.size();
     double leftCost = 0;
     for (std::size_t j = static_cast<std::size_t>(k) + 1; j < todo.size(); ++j) leftCost += cost[todo[j]];
-    std::printf("    batch: %ld/%zu taken, elapsed %s, about %s left\n", k + 1, todo.size(),
-                sph::app::formatDuration(elapsed).c_str(), sph::app::formatDuration(leftCost / rate).c_str());
+    const std::string left = leftCost == 0   ? "nothing"
+                             : doneCost > 0 ? "about " + sph::app::formatDuration(leftCost * elapsed / (doneCost * sched.size()))
+                                             : "time unknown";
+    std::printf("    batch: %ld/%zu taken, elapsed %s, %s left\n", k + 1, todo.size(),
+                sph::app::formatDuration(elapsed).c_str(), left.c_str());
     std::fflush(stdout);
     if (root) sph::app::writeTables(dir, batch, collect(batch, dir, cache));
   }
