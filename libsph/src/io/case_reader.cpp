@@ -371,9 +371,15 @@ void readNumerics(const ObjectReader& root, NumericsConfig& n) {
   dd.name("model", n.densityDiffusion.model, physics::densityDiffusionNames(), "density diffusion model");
   dd.number("delta", n.densityDiffusion.delta, Range{0.0, 1.0, false, false}, "-");
   r.name("particle_shifting", n.particleShifting, physics::particleShiftingNames(), "particle shifting model");
-  const ObjectReader st(objectOrEmpty(r, "surface_tension"), r.path("surface_tension"), {"model", "range_ratio"});
+  const ObjectReader st(objectOrEmpty(r, "surface_tension"), r.path("surface_tension"),
+                        {"model", "range_ratio", "wetting_radius"});
   st.name("model", n.surfaceTension.model, physics::surfaceTensionNames(), "surface-tension model");
   st.number("range_ratio", n.surfaceTension.rangeRatio, Range{1.0, 10.0, false, false}, "-");
+  if (st.find("wetting_radius")) {
+    Real radius = 0.0;
+    st.number("wetting_radius", radius, Range{0.0, 1e3, true, false}, "m");
+    n.surfaceTension.wettingRadius = radius;
+  }
 }
 
 void readFluid(const ObjectReader& root, FluidConfig& f) {
@@ -694,6 +700,7 @@ json caseToJson(const CaseConfig& c) {
                    {"particle_shifting", n.particleShifting},
                    {"surface_tension",
                     {{"model", n.surfaceTension.model}, {"range_ratio", n.surfaceTension.rangeRatio}}}};
+  if (n.surfaceTension.wettingRadius) j["numerics"]["surface_tension"]["wetting_radius"] = *n.surfaceTension.wettingRadius;
   const auto& d = c.geometry.domain;
   j["domain"] = {{"min", vectorJson(d.min)},
                  {"max", vectorJson(d.max)},

@@ -147,35 +147,40 @@ std::vector<WettingPoint> SurfaceTensionCalibration::wetting(const CalibrationKe
   return points;
 }
 
-Real SurfaceTensionCalibration::wallRatio(const CalibrationKey& key, Real contactAngle, const std::string& path) const {
-  // Average repeated measurements of one λ (several drop sizes or starting shapes).
-  std::vector<std::pair<Real, Real>> curve;  // (λ, θ)
+std::vector<Real> SurfaceTensionCalibration::wettingResolutions(const CalibrationKey& key) const {
+  std::vector<Real> radii;
   for (const auto& w : wetting(key)) {
-    if (!curve.empty() && std::abs(curve.back().first - w.wallRatio) < kRatioTolerance) continue;
-    Real sum = 0.0;
-    int count = 0;
-    for (const auto& v : m_wetting) {
-      if (sameKey(v.key, key) && std::abs(v.wallRatio - w.wallRatio) < kRatioTolerance) {
-        sum += v.contactAngle;
-        ++count;
-      }
+    const bool known = std::any_of(radii.begin(), radii.end(),
+                                   [&](Real r) { return std::abs(r - w.radius) < kRatioTolerance; });
+    if (known) continue;
+    std::vector<Real> lambdas;  // distinct wall ratios measured at this resolution
+    for (const auto& v : wetting(key)) {
+      if (std::abs(v.radius - w.radius) >= kRatioTolerance) continue;
+      const bool seen = std::any_of(lambdas.begin(), lambdas.end(),
+                                    [&](Real l) { return std::abs(l - v.wallRatio) < kRatioTolerance; });
+      if (!seen) lambdas.push_back(v.wallRatio);
     }
-    curve.emplace_back(w.wallRatio, sum / count);
+    if (lambdas.size() >= 2) radii.push_back(w.radius);
   }
-  if (curve.size() < 2) {
-    throw ConfigError(path, "no measured wetting calibration for " + key.describe() +
-                                "; see docs/validation.md §2 for how to measure one");
-  }
-  // θ falls as λ rises; walk the segments for the one that brackets the requested angle.
+  std::sort(radii.begin(), radii.end());
+  return radii;
+}
+
+namespace {
+
+/// λ at which the measured curve (λ ascending, θ the mean of the starts) passes through θ.
+Real invertCurve(const std::vector<std::pair<Real, Real>>& curve, Real contactAngle, const std::string& where,
+                 const std::string& path) {
   const Real degrees = 180.0 / kPi;
   Real lo = curve.front().second, hi = curve.front().second;
-  for (const auto& [lambda, theta] : curve) {
-    lo = std::min(lo, theta);
-    hi = std::max(hi, theta);
+  for (const auto& point : curve) {
+    lo = std::min(lo, point.second);
+    hi = std::max(hi, point.second);
   }
   // Angles within round-off of the measured ends count as inside.
   if (contactAngle < lo && contactAngle > lo - 1e-9) contactAngle = lo;
   if (contactAngle > hi && contactAngle < hi + 1e-9) contactAngle = hi;
+  // θ falls as λ rises; walk the segments for the one that brackets the requested angle.
   for (std::size_t k = 0; k + 1 < curve.size(); ++k) {
     const auto [l0, t0] = curve[k];
     const auto [l1, t1] = curve[k + 1];
@@ -184,8 +189,49 @@ Real SurfaceTensionCalibration::wallRatio(const CalibrationKey& key, Real contac
     }
   }
   throw ConfigError(path, "must lie in the calibrated range [" + formatNumber(std::round(lo * degrees * 10) / 10) +
-                              ", " + formatNumber(std::round(hi * degrees * 10) / 10) + "] deg for " +
-                              key.describe() + ", got " + formatNumber(contactAngle * degrees));
+                              ", " + formatNumber(std::round(hi * degrees * 10) / 10) + "] deg for " + where +
+                              ", got " + formatNumber(contactAngle * degrees));
+}
+
+}  // namespace
+
+Real SurfaceTensionCalibration::wallRatio(const CalibrationKey& key, Real contactAngle, Real dropRadiusOverDx,
+                                          const std::string& path) const {
+  const std::vector<Real> radii = wettingResolutions(key);
+  if (radii.empty()) {
+    throw ConfigError(path, "no measured wetting calibration for " + key.describe() +
+                                "; see docs/validation.md §2 for how to measure one");
+  }
+  if (!(dropRadiusOverDx > 0.0) || !std::isfinite(dropRadiusOverDx)) {
+    throw Error("wetting calibration: the drop resolution R/dx must be > 0, got " + formatNumber(dropRadiusOverDx));
+  }
+  // λ of the curve measured at drop resolution r.
+  const auto lambdaAt = [&](Real r) {
+    std::vector<std::pair<Real, Real>> curve;  // (λ, θ), the starting shapes averaged
+    for (const auto& w : wetting(key)) {
+      if (std::abs(w.radius - r) >= kRatioTolerance) continue;
+      if (!curve.empty() && std::abs(curve.back().first - w.wallRatio) < kRatioTolerance) continue;
+      Real sum = 0.0;
+      int count = 0;
+      for (const auto& v : m_wetting) {
+        if (sameKey(v.key, key) && std::abs(v.radius - r) < kRatioTolerance &&
+            std::abs(v.wallRatio - w.wallRatio) < kRatioTolerance) {
+          sum += v.contactAngle;
+          ++count;
+        }
+      }
+      curve.emplace_back(w.wallRatio, sum / count);
+    }
+    return invertCurve(curve, contactAngle, key.describe() + " at R/dx = " + formatNumber(r), path);
+  };
+  if (dropRadiusOverDx <= radii.front()) return lambdaAt(radii.front());
+  if (dropRadiusOverDx >= radii.back()) return lambdaAt(radii.back());
+  std::size_t k = 0;
+  while (radii[k + 1] < dropRadiusOverDx) ++k;
+  const Real r0 = radii[k], r1 = radii[k + 1];
+  const Real weight = (1.0 / dropRadiusOverDx - 1.0 / r0) / (1.0 / r1 - 1.0 / r0);
+  const Real l0 = lambdaAt(r0), l1 = lambdaAt(r1);
+  return l0 + weight * (l1 - l0);
 }
 
 }  // namespace sph::physics

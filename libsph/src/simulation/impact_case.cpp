@@ -301,6 +301,10 @@ ImpactCase buildCase(const ImpactSpec& spec, bool checkFilmLayers) {
   slab.max[vertical] = 0.0;
   if (spec.liquid.surfaceTension > 0.0) slab.contactAngle = spec.contactAngle;
   cfg.geometry.walls.push_back(slab);
+  // The wall's contact angle is the one the drop makes at rest: the wetting calibration is
+  // read at that sessile drop's R/Δx (the film does not count). Written into the case so
+  // that the film alone (filmAtRest) and the resolved config carry it.
+  if (spec.liquid.surfaceTension > 0.0) cfg.numerics.surfaceTension.wettingRadius = wettingRadius(cfg);
 
   c.outputInterval = spec.outputIntervalStar * d0 / c.normalSpeed;
   cfg.run.endTime = c.contactTime + endTime;

@@ -63,6 +63,41 @@ physics::CalibrationKey surfaceTensionCalibrationKey(const CaseConfig& c) {
   return key;
 }
 
+Real wettingRadius(const CaseConfig& c) {
+  const std::string path = "/numerics/surface_tension/wetting_radius";
+  if (const auto& given = c.numerics.surfaceTension.wettingRadius) {
+    if (!(*given > 0.0) || !std::isfinite(*given)) {
+      throw ConfigError(path, "must be > 0 m, got " + std::to_string(*given));
+    }
+    return *given;
+  }
+  const scenario::FluidBlock* drop = nullptr;
+  int drops = 0;
+  for (const auto& block : c.geometry.fluid) {
+    if (block.shape == scenario::FluidShape::Box) continue;
+    drop = &block;
+    ++drops;
+  }
+  if (drops != 1) {
+    throw ConfigError(path, "is required (the radius [m] of the sessile drop the walls' contact angles are asked "
+                            "for) when the liquid is not one sphere or disc block; this case has " +
+                                std::to_string(drops));
+  }
+  const bool threeD = c.numerics.dimension == Dimension::Three;
+  const int vertical = threeD ? 2 : 1;
+  const Real r = drop->radius;
+  // Height of the cut above the centre, within [−r, r]; the block keeps what lies above it.
+  const Real cut = drop->cutBelow ? std::clamp(*drop->cutBelow - drop->center[vertical], -r, r) : -r;
+  if (cut >= r) throw ConfigError(path, "cannot be derived: the drop block is cut away entirely");
+  if (threeD) {
+    const Real height = r - cut;
+    const Real volume = kPi * height * height * (3.0 * r - height) / 3.0;  // spherical cap
+    return std::cbrt(3.0 * volume / (2.0 * kPi));                          // V = 2πR³/3
+  }
+  const Real area = r * r * std::acos(cut / r) - cut * std::sqrt(r * r - cut * cut);  // circular segment
+  return std::sqrt(2.0 * area / kPi);                                                  // A = πR²/2
+}
+
 physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& c,
                                                         const physics::SurfaceTensionCalibration& calibration) {
   const auto& st = c.numerics.surfaceTension;
@@ -80,6 +115,7 @@ physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& c,
   const Real s = factor * physics::continuumPairStrength(c.fluid.surfaceTension, c.numerics.spacing, range,
                                                          c.numerics.dimension);
   std::vector<Real> lambda;
+  std::optional<Real> dropResolution;  // R/Δx of the wetting calibration, derived when a wall needs it
   for (std::size_t k = 0; k < c.geometry.walls.size(); ++k) {
     const scenario::WallBlock& wall = c.geometry.walls[k];
     const std::string path = "/walls/" + std::to_string(k) + "/contact_angle_deg";
@@ -92,7 +128,8 @@ physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& c,
       if (!(theta > 0.0 && theta < kPi)) {
         throw ConfigError(path, "must lie in (0, 180) deg, got " + std::to_string(theta * 180.0 / kPi));
       }
-      lambda.push_back(calibration.wallRatio(key, theta, path));
+      if (!dropResolution) dropResolution = wettingRadius(c) / c.numerics.spacing;
+      lambda.push_back(calibration.wallRatio(key, theta, *dropResolution, path));
     }
   }
   return physics::TartakovskyMeakin2005Force(s, range, std::move(lambda));

@@ -458,13 +458,15 @@ TEST(CaseReader, ReadsValidFileFromDisk) {
 TEST(CaseReader, ReadsSurfaceTensionAndPerWallContactAngles) {
   json doc = fullCase2d();
   doc["fluid"]["surface_tension"] = 0.0728;
-  doc["numerics"]["surface_tension"] = {{"model", "tartakovsky-meakin-2005"}, {"range_ratio", 5}};
+  doc["numerics"]["surface_tension"] = {{"model", "tartakovsky-meakin-2005"}, {"range_ratio", 5},
+                                        {"wetting_radius", 0.04}};
   doc["walls"][0]["contact_angle_deg"] = 60;
   doc["walls"][1]["contact_angle_deg"] = 120.5;
   doc["fluid_blocks"][1]["cut_below"] = 0.27;
   const sph::CaseConfig c = sph::io::parseCase(doc);
   EXPECT_EQ(c.fluid.surfaceTension, 0.0728);
   EXPECT_EQ(c.numerics.surfaceTension.rangeRatio, 5.0);
+  EXPECT_EQ(c.numerics.surfaceTension.wettingRadius.value_or(-1.0), 0.04);
   ASSERT_TRUE(c.geometry.walls[0].contactAngle.has_value());
   EXPECT_NEAR(*c.geometry.walls[0].contactAngle, sph::kPi / 3, 1e-15);
   EXPECT_NEAR(*c.geometry.walls[1].contactAngle * 180 / sph::kPi, 120.5, 1e-12);
@@ -489,6 +491,9 @@ TEST(CaseReader, RejectsBadSurfaceTensionInputsNamingFieldValueAndRange) {
   doc = fullCase2d();
   doc["numerics"]["surface_tension"] = {{"range_ratio", 0.5}};
   expectError(doc, "/numerics/surface_tension/range_ratio", {"0.5", "[1, 10]"});
+  doc = fullCase2d();
+  doc["numerics"]["surface_tension"] = {{"wetting_radius", 0}};
+  expectError(doc, "/numerics/surface_tension/wetting_radius", {"0", "m"});
   doc = fullCase2d();
   doc["fluid_blocks"][1]["cut_below"] = 0.4;  // above the disc (centre 0.3, radius 0.05)
   expectError(doc, "/fluid_blocks/1/cut_below", {"0.4"});

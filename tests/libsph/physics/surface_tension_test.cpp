@@ -82,16 +82,58 @@ TEST(SurfaceTensionCalibration, InterpolatesTheWallRatioBetweenMeasuredAngles) {
   const auto cal = physics::SurfaceTensionCalibration::parse(kStrength, kWetting);
   EXPECT_EQ(cal.strength(key2d()).strengthFactor, 1.25);
   const Real deg = kPi / 180;
-  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, "/p"), 0.5, 1e-12);
-  EXPECT_NEAR(cal.wallRatio(key2d(), 65 * deg, "/p"), 0.65, 1e-12);
-  EXPECT_NEAR(cal.wallRatio(key2d(), 145 * deg, "/p"), 0.2, 1e-12);
-  EXPECT_NEAR(cal.wallRatio(key2d(), 117.5 * deg, "/p"), 0.35, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 10, "/p"), 0.5, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 65 * deg, 10, "/p"), 0.65, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 145 * deg, 10, "/p"), 0.2, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 117.5 * deg, 10, "/p"), 0.35, 1e-12);
+  // One tabled resolution: it holds for every drop.
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 4, "/p"), 0.5, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 40, "/p"), 0.5, 1e-12);
+  EXPECT_EQ(cal.wettingResolutions(key2d()), std::vector<Real>{10});
+}
+
+// The same table with a second drop resolution, R/dx = 20, whose walls wet less at a given λ.
+const std::string kWettingTwoResolutions = std::string(kWetting) +
+                                           "2,cubic-spline,1.3,5,0.2,150,20,60\n"
+                                           "2,cubic-spline,1.3,5,0.5,100,20,60\n"
+                                           "2,cubic-spline,1.3,5,0.8,60,20,120\n"
+                                           "2,cubic-spline,1.3,5,0.7,50,30,60\n";  // one λ: no curve
+
+TEST(SurfaceTensionCalibration, InterpolatesTheWallRatioBetweenDropResolutionsInDxOverR) {
+  const auto cal = physics::SurfaceTensionCalibration::parse(kStrength, kWettingTwoResolutions);
+  EXPECT_EQ(cal.wettingResolutions(key2d()), (std::vector<Real>{10, 20}));
+  const Real deg = kPi / 180;
+  const Real at10 = 0.5, at20 = 0.5 + 0.3 * (100.0 - 90.0) / (100.0 - 60.0);  // 90° on each curve
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 10, "/p"), at10, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 20, "/p"), at20, 1e-12);
+  // Δx/R = 0.075 lies halfway between 1/10 and 1/20.
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 40.0 / 3.0, "/p"), 0.5 * (at10 + at20), 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 15, "/p"), at10 + (at20 - at10) * (1.0 / 15 - 0.1) / (0.05 - 0.1),
+              1e-12);
+  // Outside the tabled resolutions the nearest curve holds.
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 6, "/p"), at10, 1e-12);
+  EXPECT_NEAR(cal.wallRatio(key2d(), 90 * deg, 35, "/p"), at20, 1e-12);
+}
+
+TEST(SurfaceTensionCalibration, RefusesAnAngleOutsideTheCurveOfAResolutionItNeeds) {
+  const auto cal = physics::SurfaceTensionCalibration::parse(kStrength, kWettingTwoResolutions);
+  const Real deg = kPi / 180;
+  EXPECT_NO_THROW((void)cal.wallRatio(key2d(), 50 * deg, 10, "/p"));  // R/dx = 10 spans [40, 145]
+  try {
+    (void)cal.wallRatio(key2d(), 50 * deg, 15, "/walls/0/contact_angle_deg");  // R/dx = 20 spans [60, 150]
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/walls/0/contact_angle_deg");
+    EXPECT_NE(std::string(e.what()).find("[60, 150]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("R/dx = 20"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 50"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SurfaceTensionCalibration, RefusesAnglesOutsideTheMeasuredRangeNamingTheRange) {
   const auto cal = physics::SurfaceTensionCalibration::parse(kStrength, kWetting);
   try {
-    (void)cal.wallRatio(key2d(), 20 * kPi / 180, "/walls/3/contact_angle_deg");
+    (void)cal.wallRatio(key2d(), 20 * kPi / 180, 10, "/walls/3/contact_angle_deg");
     ADD_FAILURE() << "no ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.path(), "/walls/3/contact_angle_deg");
@@ -125,19 +167,22 @@ TEST(SurfaceTensionCalibration, RejectsMalformedTablesNamingTheLine) {
 
 TEST(SurfaceTensionCalibration, BuiltInTablesHoldTheMeasured2DAnd3DCalibrations) {
   const auto cal = physics::SurfaceTensionCalibration::builtIn();
-  // The angles each measured wetting curve spans today (docs/validation.md §2).
+  // Every tabled drop resolution spans the angles issue 3 asks for, 30-150° (docs/validation.md §2).
   const struct {
     physics::CalibrationKey key;
     Real lowDeg, highDeg;
-  } expected[] = {{key2d(), 20, 150}, {physics::CalibrationKey{Dimension::Three, "cubic-spline", 1.3, 5.0}, 40, 120}};
+  } expected[] = {{key2d(), 30, 150}, {physics::CalibrationKey{Dimension::Three, "cubic-spline", 1.3, 5.0}, 30, 150}};
   for (const auto& [key, lowDeg, highDeg] : expected) {
     const auto& s = cal.strength(key);
     EXPECT_GT(s.strengthFactor, 1.0) << key.describe();  // the discrete force falls short of the continuum
     EXPECT_LT(s.strengthFactor, 1.5) << key.describe();
     EXPECT_LE(s.spread, 0.05) << key.describe();
     EXPECT_GE(cal.wetting(key).size(), 5u) << key.describe();
-    EXPECT_NO_THROW((void)cal.wallRatio(key, lowDeg * kPi / 180, "/p")) << key.describe();
-    EXPECT_NO_THROW((void)cal.wallRatio(key, highDeg * kPi / 180, "/p")) << key.describe();
+    EXPECT_FALSE(cal.wettingResolutions(key).empty()) << key.describe();
+    for (const Real r : cal.wettingResolutions(key)) {
+      EXPECT_NO_THROW((void)cal.wallRatio(key, lowDeg * kPi / 180, r, "/p")) << key.describe() << " R/dx " << r;
+      EXPECT_NO_THROW((void)cal.wallRatio(key, highDeg * kPi / 180, r, "/p")) << key.describe() << " R/dx " << r;
+    }
   }
 }
 
@@ -200,9 +245,51 @@ TEST(SurfaceTensionInputs, EachWallBlockGetsTheWallRatioOfItsOwnContactAngle) {
   const auto force = surfaceTensionForce(c);
   const auto cal = physics::SurfaceTensionCalibration::builtIn();
   const auto key = surfaceTensionCalibrationKey(c);
-  EXPECT_DOUBLE_EQ(force.wallRatio(0), cal.wallRatio(key, 60 * kPi / 180, "/"));
-  EXPECT_DOUBLE_EQ(force.wallRatio(1), cal.wallRatio(key, 120 * kPi / 180, "/"));
+  EXPECT_DOUBLE_EQ(force.wallRatio(0), cal.wallRatio(key, 60 * kPi / 180, 6, "/"));
+  EXPECT_DOUBLE_EQ(force.wallRatio(1), cal.wallRatio(key, 120 * kPi / 180, 6, "/"));
   EXPECT_GT(force.wallRatio(0), force.wallRatio(1));  // the more wettable wall adheres more
+}
+
+TEST(SurfaceTensionInputs, TheWettingCalibrationIsReadAtTheDropsRadius) {
+  // The sessile cap started at 90° is a half-disc of R = 1 (2-D) / a hemisphere (3-D).
+  EXPECT_NEAR(wettingRadius(cases::sessileDrop2D(12, kPi / 2, std::nullopt, kPi / 2)), 1.0, 1e-12);
+  EXPECT_NEAR(wettingRadius(cases::sessileDrop3D(8, kPi / 2, std::nullopt, kPi / 2)), 1.0, 1e-12);
+  // A cap at another angle holds the same area/volume by construction, up to the lattice
+  // rounding of its centre (≤ Δx/2).
+  EXPECT_NEAR(wettingRadius(cases::sessileDrop2D(20, kPi / 3, std::nullopt, kPi / 2)), 1.0, 0.05);
+  // A free drop of radius r: the half-disc of area πr² has R = √2 r, the hemisphere of 4πr³/3 has R = ∛2 r.
+  CaseConfig free2d = cases::staticDrop2D(10);
+  EXPECT_NEAR(wettingRadius(free2d), std::sqrt(2.0) * free2d.geometry.fluid.front().radius, 1e-12);
+  CaseConfig free3d = cases::staticDrop3D(8);
+  EXPECT_NEAR(wettingRadius(free3d), std::cbrt(2.0) * free3d.geometry.fluid.front().radius, 1e-12);
+  // Given, it wins; films (boxes) do not count as drops.
+  free2d.numerics.surfaceTension.wettingRadius = 0.3;
+  EXPECT_EQ(wettingRadius(free2d), 0.3);
+  CaseConfig film = cases::staticDrop2D(10);
+  scenario::FluidBlock box;
+  box.max = Vec3(1, 0.1, 0);
+  film.geometry.fluid.push_back(box);
+  EXPECT_NEAR(wettingRadius(film), std::sqrt(2.0) * film.geometry.fluid.front().radius, 1e-12);
+  // The wall ratio follows it: the 2-D table holds R/dx = 10 and 20, and a thin cap wets more.
+  CaseConfig small = cases::sessileDrop2D(10, kPi / 2, std::nullopt, kPi / 6);
+  CaseConfig large = cases::sessileDrop2D(20, kPi / 2, std::nullopt, kPi / 6);
+  EXPECT_LT(surfaceTensionForce(small).wallRatio(0), surfaceTensionForce(large).wallRatio(0) - 0.2);
+}
+
+TEST(SurfaceTensionInputs, AWettingRadiusThatCannotBeDerivedIsRequiredNamingTheField) {
+  CaseConfig c = cases::sessileDrop2D(6, kPi / 2, std::nullopt, kPi / 2);
+  c.geometry.fluid.push_back(c.geometry.fluid.front());  // two drops
+  try {
+    (void)surfaceTensionForce(c);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "/numerics/surface_tension/wetting_radius");
+    EXPECT_NE(std::string(e.what()).find("has 2"), std::string::npos) << e.what();
+  }
+  c.numerics.surfaceTension.wettingRadius = 1.0;
+  EXPECT_NO_THROW((void)surfaceTensionForce(c));
+  c.numerics.surfaceTension.wettingRadius = -1.0;
+  EXPECT_THROW((void)surfaceTensionForce(c), ConfigError);
 }
 
 }  // namespace

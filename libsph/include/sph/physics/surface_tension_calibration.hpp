@@ -54,11 +54,21 @@ class SurfaceTensionCalibration {
   ///   combinations when none was measured for `key`.
   const StrengthCalibration& strength(const CalibrationKey& key) const;
 
-  /// λ that gives the static contact angle θ [rad] on a wall (inverse of the measured θ(λ),
-  /// piecewise linear between measurements).
+  /// λ that gives the static contact angle θ [rad] on a wall to a sessile drop of radius R
+  /// (the hemisphere, in 2-D the half-disc, of the liquid's volume) with R/Δx =
+  /// `dropRadiusOverDx`. The measured θ(λ) of each tabled drop resolution is inverted
+  /// (piecewise linear between measurements); between two tabled resolutions λ is
+  /// interpolated linearly in Δx/R, the discretisation's small parameter; outside them the
+  /// nearest resolution's curve is used (the 2-D 30° request needs λ ≈ 1.1 at R/Δx = 10 and
+  /// ≈ 1.5 at 20: a cap as thin as the force's range is pulled down by all of it).
   /// @throws ConfigError at `path` when no wetting data exist for `key` or θ lies outside
-  ///   the measured range (the message gives the range in degrees).
-  Real wallRatio(const CalibrationKey& key, Real contactAngle, const std::string& path) const;
+  ///   the measured range of a resolution it needs (the message gives the range in degrees
+  ///   and the resolution).
+  Real wallRatio(const CalibrationKey& key, Real contactAngle, Real dropRadiusOverDx, const std::string& path) const;
+
+  /// The drop resolutions R/Δx with a wetting curve (at least two wall ratios) for `key`,
+  /// ascending.
+  std::vector<Real> wettingResolutions(const CalibrationKey& key) const;
 
   /// The measured points for `key`, sorted by λ.
   std::vector<WettingPoint> wetting(const CalibrationKey& key) const;

@@ -27,6 +27,11 @@ struct FluidConfig {
 struct SurfaceTensionConfig {
   std::string model = "tartakovsky-meakin-2005";
   Real rangeRatio = 5.0;      ///< interaction range H / Δx [-] (sph-method.md §4a: 5 behaves)
+  /// Radius R [m] of the sessile drop the walls' contact angles are asked for: the wetting
+  /// calibration depends on R/Δx (SurfaceTensionCalibration::wallRatio). Unset: the
+  /// hemisphere (2-D: half-disc) of the volume of the case's one sphere/disc fluid block
+  /// (sph::wettingRadius).
+  std::optional<Real> wettingRadius;
   /// Calibration runs only (not part of the case format): multiply the continuum estimate of
   /// s by this factor instead of the measured one.
   std::optional<Real> strengthFactorOverride;

@@ -130,9 +130,18 @@ Real symmetryGhostMargin(const CaseConfig& config);
 /// The calibration key (dimension, kernel, h/Δx, H/Δx) of a case's surface-tension force.
 physics::CalibrationKey surfaceTensionCalibrationKey(const CaseConfig& config);
 
+/// Radius R [m] of the sessile drop at which the case's contact angles are read from the
+/// wetting calibration: /numerics/surface_tension/wetting_radius when given, else the radius
+/// of the hemisphere (2-D: half-disc) holding the volume of the case's one sphere/disc fluid
+/// block (a cut block counts only its part above the cut). Boxes (films, pools) do not count.
+/// @throws ConfigError at "/numerics/surface_tension/wetting_radius" when it is not given and
+///   the liquid has no single sphere/disc block, or the block is cut away entirely.
+Real wettingRadius(const CaseConfig& config);
+
 /// The surface-tension pair force a case with σ > 0 uses: the measured strength factor × the
 /// continuum strength for σ, range H = range_ratio × Δx, and for each wall block the λ that
-/// the wetting calibration gives for its contact angle.
+/// the wetting calibration gives for its contact angle at the drop resolution
+/// wettingRadius / Δx.
 /// @throws ConfigError for an unknown model, a non-positive range, a discretisation without
 ///   calibration, or a missing or uncalibrated contact angle (the path names the wall).
 physics::TartakovskyMeakin2005Force surfaceTensionForce(const CaseConfig& config,
