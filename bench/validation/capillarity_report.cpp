@@ -11,8 +11,8 @@
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d_csf.csv 2 10,15,20 csf-free-surface
 //
 // The 4th argument is the surface-tension model (/numerics/surface_tension/model). The CSF
-// model has no wetting calibration (Simulation refuses it with walls), so with it only the
-// square patch runs.
+// model imposes the contact angle directly (its wall condition), the pair force through the
+// wetting calibration.
 //
 // In 3-D only the sessile angles are measured (the square patch is a 2-D check), at R/dx = 8
 // unless a list is given.
@@ -30,16 +30,17 @@
 
 namespace {
 
-sph::checks::SettledAngle sessileAngle(int across, double targetDeg, bool threeD, sph::bench::LiquidStates& states) {
+sph::checks::SettledAngle sessileAngle(int across, double targetDeg, bool threeD, const std::string& model,
+                                       sph::bench::LiquidStates& states) {
   const double target = targetDeg * sph::kPi / 180.0;
   // The start differs from the calibration's, so the check tests it rather than replaying it:
   // the calibration was measured from 60° and 120° starts (3-D, λ ≤ 0.15: 120° and 150°, since
   // a hemisphere pulls itself off so weak a wall), the check starts from 90° (3-D, 150°:
   // from 135°).
   const double start = threeD && targetDeg >= 150.0 ? 135.0 : 90.0;
-  const sph::CaseConfig config =
-      threeD ? sph::cases::sessileDrop3D(across, start * sph::kPi / 180.0, std::nullopt, target)
-             : sph::cases::sessileDrop2D(across, start * sph::kPi / 180.0, std::nullopt, target);
+  sph::CaseConfig config = threeD ? sph::cases::sessileDrop3D(across, start * sph::kPi / 180.0, std::nullopt, target)
+                                  : sph::cases::sessileDrop2D(across, start * sph::kPi / 180.0, std::nullopt, target);
+  config.numerics.surfaceTension.model = model;
   sph::Simulation sim(config, sph::cases::staticDropInitialState(config));
   return sph::bench::settledSessileAngle(sim, states);  // as the wetting calibration read it
 }
@@ -50,7 +51,6 @@ int main(int argc, char** argv) {
   const std::string csv = argc > 1 ? argv[1] : "docs/data/capillarity_2d.csv";
   const bool threeD = argc > 2 && std::string(argv[2]) == "3";
   const std::string model = argc > 4 ? argv[4] : "tartakovsky-meakin-2005";
-  const bool wetting = model == "tartakovsky-meakin-2005";
   std::vector<int> resolutions = threeD ? std::vector<int>{8} : std::vector<int>{10, 15, 20};
   if (argc > 3) {
     resolutions.clear();
@@ -75,14 +75,13 @@ int main(int argc, char** argv) {
       }
     }
     for (int target : {30, 60, 90, 120, 150}) {
-      if (!wetting) break;
       const std::string key = sph::bench::ResumableCsv::key("sessile_angle", across, target);
       if (table.done(key)) continue;
       std::printf("sessile drop, theta = %d deg, R/dx = %d ...\n", target, across);
       std::fflush(stdout);
       sph::bench::LiquidStates states(csv, key);
       try {
-        const sph::checks::SettledAngle r = sessileAngle(across, target, threeD, states);
+        const sph::checks::SettledAngle r = sessileAngle(across, target, threeD, model, states);
         table.append(key, sph::bench::ResumableCsv::key(r.angle, r.drift));
         std::printf("  measured %.1f deg after %g capillary times (%+.1f deg over the two before)\n", r.angle,
                     r.settleTime, r.drift);
