@@ -81,7 +81,10 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       sph::bench::LiquidStates states(csv, key);
       try {
-        const sph::checks::SettledAngle r = sessileAngle(across, target, threeD, model, states);
+        sph::checks::SettledAngle r = sessileAngle(across, target, threeD, model, states);
+        // A drop spread into a film thinner than the measure's band has no cap whose fitted
+        // centre lies below it: the measure clamps to 180°. Recorded as nan ("no cap").
+        if (r.angle >= 179.9) r.angle = std::nan("");
         table.append(key, sph::bench::ResumableCsv::key(r.angle, r.drift));
         std::printf("  measured %.1f deg after %g capillary times (%+.1f deg over the two before)\n", r.angle,
                     r.settleTime, r.drift);

@@ -198,9 +198,14 @@ def write_table(strength):
                 rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg", f"R/dx = {r['r_over_dx']}",
                              "no row: refused (outside the calibrated range) or not run", "5 deg", "not run"))
                 continue
-            err = float(r["value"]) - float(r["target"])
             # the start sph_capillarity_report uses: another than the calibration's
             start = 135 if dim == 3 and int(r["target"]) >= 150 else 90
+            if math.isnan(float(r["value"])):
+                rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg)",
+                             f"R/dx = {r['r_over_dx']}",
+                             "no cap: spread into a film too thin for the angle measure", "5 deg", "**miss**"))
+                continue
+            err = float(r["value"]) - float(r["target"])
             rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg (start {start} deg)",
                          f"R/dx = {r['r_over_dx']}", f"{float(r['value']):.1f} deg ({err:+.1f})", "5 deg",
                          verdict(abs(err) <= 5)))
