@@ -23,7 +23,9 @@
 # sph-batch too, so stop a run by its process group: kill -- -PGID.
 #
 # Options (environment variables in brackets):
-#   --level 16|24|32|all   which resolution(s) to run, all = 16, 24, 32 in that order [SPH_CAMPAIGN_LEVEL]
+#   --level 16|24|32|40|48|all
+#                          which resolution(s) to run, all = 16, 24, 32, 40, 48 in that order
+#                          (what each target needs: bench/validation/campaign/README.md) [SPH_CAMPAIGN_LEVEL]
 #   --threads N            OpenMP threads per case (sph-batch --threads) [SPH_CAMPAIGN_THREADS]
 #   --build DIR            build folder holding apps/sph-batch [SPH_BUILD_DIR, default build/release]
 #   --results DIR          result tables [SPH_CAMPAIGN_RESULTS, default bench/validation/campaign/results]
@@ -68,9 +70,9 @@ while [ $# -gt 0 ]; do
 done
 
 case "$level" in
-  16|24|32) levels=("$level") ;;
-  all) levels=(16 24 32) ;;
-  *) echo "run_campaign: --level must be 16, 24, 32 or all, got $level" >&2; exit 1 ;;
+  16|24|32|40|48) levels=("$level") ;;
+  all) levels=(16 24 32 40 48) ;;
+  *) echo "run_campaign: --level must be 16, 24, 32, 40, 48 or all, got $level" >&2; exit 1 ;;
 esac
 
 if [ "$run_batches" = 1 ]; then
@@ -98,7 +100,7 @@ fi
 
 if [ "$run_report" = 1 ]; then
   dirs=()
-  for L in 16 24 32; do dirs+=("$results/res$L"); done
+  for L in 16 24 32 40 48; do dirs+=("$results/res$L"); done
   "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --impact-bin "$build/libimpactmodel" \
     --models "$models"
 fi
