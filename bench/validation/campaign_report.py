@@ -15,7 +15,7 @@ Reads the outcome tables that sph-batch wrote for the campaign's batch files
     /usr/bin/python3 bench/validation/campaign_report.py \\
         bench/validation/campaign/results/res16 bench/validation/campaign/results/res24 \\
         bench/validation/campaign/results/res32 bench/validation/campaign/results/res40 \\
-        bench/validation/campaign/results/res48 -o docs/ \\
+        bench/validation/campaign/results/res48 -o docs/ --levels 16,24,32,40,48 \\
         --impact-bin build/release/libimpactmodel --models data/models
 
 (bench/validation/run_campaign.sh runs it after the batches.) A folder may be missing or half
@@ -72,7 +72,7 @@ COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
 OKAWA_EXPONENT = 1.8          # §4: N ~ K^1.8 (Okawa et al. 2006), shown, not a tolerance
 CROWN_FORMED_H = 0.1          # outcomes.md: a crown is H_c,max > 0.1 D0
-LEVELS_DEFAULT = (16, 24, 32, 40, 48)
+LEVELS_DEFAULT = (16, 24, 32)  # run_campaign.sh passes all of its levels
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 

@@ -101,6 +101,7 @@ fi
 if [ "$run_report" = 1 ]; then
   dirs=()
   for L in 16 24 32 40 48; do dirs+=("$results/res$L"); done
-  "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --impact-bin "$build/libimpactmodel" \
+  "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --levels 16,24,32,40,48 \
+    --impact-bin "$build/libimpactmodel" \
     --models "$models"
 fi
