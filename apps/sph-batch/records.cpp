@@ -21,7 +21,7 @@ namespace sph::app {
 namespace {
 
 // 1.1: the 3-D contact diameter is the coverage front (docs/outcome_definitions.md).
-constexpr const char* kTableFormatVersion = "1.1";
+constexpr const char* kTableFormatVersion = "1.2";
 
 /// Numbers as JSON, NaN and infinities as null (a missing value for every reader).
 json number(Real v) { return std::isfinite(v) ? json(v) : json(nullptr); }

@@ -1199,7 +1199,10 @@ class Report:
                 "also in [data/campaign_targets.csv](data/campaign_targets.csv). Outcome format 1.0 measured the 3-D "
                 "contact diameter as the 99th percentile of r, which on these coarse impacts read lattice spokes and "
                 "the debris of the torn lamella (β_max scattered by ±20 % with the wall ratio); 1.1 measures the "
-                "wetted front (docs/outcome_definitions.md). sph-batch reruns the cases of a 1.0 table.", "",
+                "wetted front (docs/outcome_definitions.md). Formats up to 1.1 counted every body apart from the "
+                "main one as a secondary droplet, liquid left on the wall included (the rims of torn lamellae; on "
+                "a wet wall the drop's puddle in a crater whose film had parted, 46 % of the drop at rest); 1.2 "
+                "counts those as deposited, not splashed. sph-batch reruns the cases of an older table.", "",
                 "Caveats stated once: the solver has no gas phase, so gas-driven splashing on a dry wall (Xu, Zhang "
                 "& Nagel 2005; Riboux & Gordillo 2014) cannot appear and is not tuned for; no physical input is "
                 "tuned per case; a film is whole particle layers, so δ differs a little from the nominal 0.1/0.2 and "

@@ -244,9 +244,19 @@ std::optional<MainBody> findMainBody(const LiquidBodies& bodies, Real wallHeight
   return MainBody{heaviest, false};
 }
 
+namespace {
+Real wallTouchDistance(const ImpactGeometry& geometry, const OutcomeSettings& settings) {
+  return (settings.wallContactFactor + kBandRoundOff) * geometry.dx;
+}
+}  // namespace
+
 std::optional<MainBody> findMainBody(const LiquidBodies& bodies, const ImpactGeometry& geometry,
                                      const OutcomeSettings& settings) {
-  return findMainBody(bodies, geometry.wallHeight, (settings.wallContactFactor + kBandRoundOff) * geometry.dx);
+  return findMainBody(bodies, geometry.wallHeight, wallTouchDistance(geometry, settings));
+}
+
+bool touchesWall(const LiquidBody& body, const ImpactGeometry& geometry, const OutcomeSettings& settings) {
+  return body.minVertical - geometry.wallHeight <= wallTouchDistance(geometry, settings);
 }
 
 }  // namespace sph::diagnostics

@@ -16,6 +16,15 @@ DropletFrame secondaryDroplets(const SnapshotView& view, const LiquidBodies& bod
   for (std::size_t b = 0; b < bodies.count(); ++b) {
     if (b == main.index) continue;
     const LiquidBody& body = bodies.bodies[b];
+    // Liquid resting on the wall has not splashed (outcomes.md: a secondary droplet is a
+    // detached body). On the coarse impacts the diagnostic otherwise counted the rims of torn
+    // 2-D lamellae and, on a 3-D wet wall, the drop's own puddle in a crater whose film had
+    // parted (d = 1.57 mm of D0 = 2 mm, 46 % of the drop, at rest) as splash.
+    if (touchesWall(body, geometry, settings)) {
+      ++frame.deposited;
+      frame.depositedMass += body.mass;
+      continue;
+    }
     if (body.particles < settings.minDropletParticles) {
       ++frame.fragments;
       frame.fragmentMass += body.mass;

@@ -33,15 +33,18 @@ TEST(SeriesColumns, HaveTheDocumentedNamesUnitsAndNaNWhereADefinitionDoesNotAppl
   series[1].crown = Crown{4e-4, 5e-3, std::nullopt, 10};
   series[1].energies.liquidMass = 2.02;
   series[1].dropletsCounted = 3;
+  series[1].droplets.deposited = 2;
   const auto cols = seriesColumns(series, Dimension::Three);
-  ASSERT_EQ(cols.size(), 19u);
+  ASSERT_EQ(cols.size(), 20u);
   EXPECT_EQ(cols[0].name, "t");
   EXPECT_EQ(cols[0].unit, "s");
   EXPECT_EQ(cols[2].name, "beta");
   EXPECT_EQ(cols[5].name, "H_c");
-  EXPECT_EQ(cols[15].name, "E_k");
-  EXPECT_EQ(cols[15].unit, "J");
-  EXPECT_EQ(seriesColumns(series, Dimension::Two)[15].unit, "J/m");
+  EXPECT_EQ(cols[12].name, "N_deposited");
+  EXPECT_DOUBLE_EQ(cols[12].values[1], 2.0);
+  EXPECT_EQ(cols[16].name, "E_k");
+  EXPECT_EQ(cols[16].unit, "J");
+  EXPECT_EQ(seriesColumns(series, Dimension::Two)[16].unit, "J/m");
   for (const auto& c : cols) EXPECT_EQ(c.values.size(), 2u) << c.name;
   EXPECT_TRUE(std::isnan(cols[4].values[0]));   // no apex in frame 0
   EXPECT_DOUBLE_EQ(cols[4].values[1], 3e-4);
@@ -49,7 +52,7 @@ TEST(SeriesColumns, HaveTheDocumentedNamesUnitsAndNaNWhereADefinitionDoesNotAppl
   EXPECT_DOUBLE_EQ(cols[6].values[1], 5e-3);
   EXPECT_TRUE(std::isnan(cols[7].values[1]));   // crown without a base
   EXPECT_DOUBLE_EQ(cols[10].values[1], 3.0);
-  EXPECT_NEAR(cols[18].values[1], 0.01, 1e-12);
+  EXPECT_NEAR(cols[19].values[1], 0.01, 1e-12);
 }
 
 TEST(SummaryFields, NameEveryNumberOfTheSummaryWithNaNForWhatDidNotHappen) {
@@ -58,8 +61,10 @@ TEST(SummaryFields, NameEveryNumberOfTheSummaryWithNaNForWhatDidNotHappen) {
   s.betaMax = 2.5;
   s.reboundTime = 1e-3;
   s.finalStatistics.d32 = 4e-5;
+  s.finalDroplets.deposited = 1;
+  s.finalDroplets.depositedMass = 2e-6;
   const auto fields = summaryFields(s, Dimension::Three);
-  ASSERT_EQ(fields.size(), 27u);
+  ASSERT_EQ(fields.size(), 29u);
   auto find = [&](const std::string& name) {
     for (const auto& f : fields) {
       if (f.name == name) return f;
@@ -68,6 +73,9 @@ TEST(SummaryFields, NameEveryNumberOfTheSummaryWithNaNForWhatDidNotHappen) {
     return SummaryField{};
   };
   EXPECT_DOUBLE_EQ(find("frames").value, 7.0);
+  EXPECT_DOUBLE_EQ(find("N_deposited").value, 1.0);
+  EXPECT_DOUBLE_EQ(find("m_deposited").value, 2e-6);
+  EXPECT_EQ(find("m_deposited").unit, "kg");
   EXPECT_DOUBLE_EQ(find("beta_max").value, 2.5);
   EXPECT_DOUBLE_EQ(find("t_rebound").value, 1e-3);
   EXPECT_EQ(find("t_rebound").unit, "s");
@@ -77,7 +85,9 @@ TEST(SummaryFields, NameEveryNumberOfTheSummaryWithNaNForWhatDidNotHappen) {
   for (const char* name : {"t_star_max", "H_c_max", "t_star_H_max", "N_s", "v_n_mean", "v_t_mean"}) {
     EXPECT_EQ(find(name).name, name);  // the columns docs/impact_model.md reads
   }
-  EXPECT_EQ(summaryFields(s, Dimension::Two)[16].unit, "kg/m");
+  EXPECT_EQ(summaryFields(s, Dimension::Two)[18].name, "m_s");
+  EXPECT_EQ(summaryFields(s, Dimension::Two)[18].unit, "kg/m");
+  EXPECT_EQ(summaryFields(s, Dimension::Two)[17].unit, "kg/m");  // m_deposited
   EXPECT_EQ(regimeName(Regime::Rebound), "rebound");
   EXPECT_EQ(splashKindName(SplashKind::Prompt), "prompt");
 }

@@ -108,6 +108,38 @@ TEST(SecondaryDroplets, BodiesBelowNminAreUnresolvedFragmentsNotDroplets) {
   EXPECT_EQ(analyse(c, s).droplets.droplets.size(), 9u);
 }
 
+// Liquid resting on the wall apart from the main body has not splashed: a puddle on the wall
+// beside a larger film (a crater whose film has parted), a rim left by a torn lamella, and a
+// small piece on the wall are deposited; the same shapes lifted off the wall are droplets.
+TEST(SecondaryDroplets, BodiesOnTheWallApartFromTheMainBodyAreDepositedNotSplashed) {
+  for (const Dimension dim : {Dimension::Three, Dimension::Two}) {
+    Cloud c(dim, kDx);
+    c.disc(Vec3::Zero(), 16 * kDx, 0.5 * kDx);  // the main body, on the wall, the heaviest
+    const Vec3 side = dim == Dimension::Three ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+    const int up = dim == Dimension::Three ? 2 : 1;
+    const auto at = [&](Real along, Real height) {
+      Vec3 p = along * kDx * side;
+      p[up] = height * kDx;
+      return p;
+    };
+    // On the wall: lowest particle at 0.5 Δx and at 1.5 Δx (the touch rule's edge).
+    const std::size_t puddle = c.blob(at(25, 3.5), 3 * kDx);
+    const std::size_t rim = c.blob(at(-25, 3.5), 2 * kDx);
+    // Lifted: lowest particle at 2.5 Δx.
+    const std::size_t droplet = c.blob(at(40, 4.5), 2 * kDx);
+    const std::size_t fragment = c.blob(at(-40, 1.5), 0.5 * kDx);  // 1 particle, 1.5 Δx up: on the wall
+    const Frame f = analyse(c);
+    ASSERT_EQ(f.droplets.droplets.size(), 1u) << (dim == Dimension::Three ? "3-D" : "2-D");
+    EXPECT_EQ(f.droplets.droplets[0].particles, droplet);
+    EXPECT_EQ(f.droplets.fragments, 0u);
+    EXPECT_EQ(f.droplets.deposited, 3u);
+    const Real mp = c.particleMass();
+    EXPECT_NEAR(f.droplets.depositedMass, static_cast<Real>(puddle + rim + fragment) * mp, 1e-12 * mp)
+        << (dim == Dimension::Three ? "3-D" : "2-D");
+    EXPECT_NEAR(f.droplets.splashedMass, static_cast<Real>(droplet) * mp, 1e-12 * mp);
+  }
+}
+
 TEST(SecondaryDroplets, SplashedMassSplitsIntoDropAndFilmOrigin) {
   Cloud c(Dimension::Three, kDx);
   c.film(15 * kDx, 2 * kDx);

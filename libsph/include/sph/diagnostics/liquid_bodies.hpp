@@ -65,4 +65,8 @@ std::optional<MainBody> findMainBody(const LiquidBodies& bodies, Real wallHeight
 std::optional<MainBody> findMainBody(const LiquidBodies& bodies, const ImpactGeometry& geometry,
                                      const OutcomeSettings& settings);
 
+/// Whether `body` touches the wall by the settings' rule: its lowest particle at most
+/// (wallContactFactor + kBandRoundOff) Δx above the wall surface.
+bool touchesWall(const LiquidBody& body, const ImpactGeometry& geometry, const OutcomeSettings& settings);
+
 }  // namespace sph::diagnostics

@@ -35,12 +35,17 @@ struct DropletFrame {
   std::vector<SecondaryDroplet> droplets;  ///< detached bodies with ≥ N_min particles
   std::size_t fragments = 0;               ///< detached bodies with < N_min particles
   Real fragmentMass = 0.0;                 ///< their total mass [kg]
+  std::size_t deposited = 0;               ///< bodies apart from the main one that touch the wall
+  Real depositedMass = 0.0;                ///< their total mass [kg]
   Real splashedMass = 0.0;                 ///< Σ mass of the droplets [kg]
   Real splashedDropMass = 0.0;             ///< drop-origin part of splashedMass [kg]
   Real splashedFilmMass = 0.0;             ///< film-origin part of splashedMass [kg]
 };
 
-/// Every body except the main one is detached. Droplets are listed in body order.
+/// Every body except the main one is apart from it; of those, the ones that touch the wall
+/// (touchesWall: liquid left on the wall, e.g. the rim of a torn lamella or the puddle of a
+/// crater whose film has parted) are deposited, and the others are detached: secondary
+/// droplets, or fragments below N_min particles. Droplets are listed in body order.
 DropletFrame secondaryDroplets(const SnapshotView& view, const LiquidBodies& bodies, const MainBody& main,
                                const ImpactGeometry& geometry, const OutcomeSettings& settings);
 
