@@ -46,7 +46,7 @@ MIN_R_OVER_H = 1.6
 # R = 8 dx a 30 deg 3-D cap is 3.6 dx thin and reads 4.5 deg high, so no coarser sweep is tabled.
 # A cap as thin as the force's range H is pulled down by all of it, so the same lambda wets
 # less on a larger drop: 2-D 30 deg needs lambda = 1.1 at R/dx = 10 and 1.5 at R/dx = 20.
-WETTING_R_OVER_DX = {2: (10, 20), 3: (10,)}
+WETTING_R_OVER_DX = {2: (10, 15, 20), 3: (10,)}
 
 
 def read(path):
