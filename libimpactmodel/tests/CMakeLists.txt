@@ -70,7 +70,7 @@ add_test(NAME impactmodel.ImpactFit.RealTwoDimensionalBatchFitsWithFallbacksAndV
           -o ${synth_dir}/default_2d.json --folds 7)
 set_tests_properties(impactmodel.ImpactFit.RealTwoDimensionalBatchFitsWithFallbacksAndVerifiesTheModelFile PROPERTIES
   FIXTURES_REQUIRED im_synthetic LABELS integration
-  PASS_REGULAR_EXPRESSION "beta_max: NOT FITTED on 0 points; not fitted [(]fewer than 2 dry rows with a reached beta_max.*secondary_number: NOT FITTED on 4 points; constraint violation: secondary_number.e = -.*check points verified")
+  PASS_REGULAR_EXPRESSION "beta_max: NOT FITTED on 3 points; constraint violation: beta_max.A0 = .*check points verified")
 add_test(NAME impactmodel.ImpactFit.TruncatedTableIsRefusedNamingTheRow
   COMMAND impact-fit ${synth_dir}/bad_outcomes.csv -o ${synth_dir}/never.json)
 set_tests_properties(impactmodel.ImpactFit.TruncatedTableIsRefusedNamingTheRow PROPERTIES

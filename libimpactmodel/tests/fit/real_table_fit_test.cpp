@@ -1,8 +1,8 @@
 // Fitting a real SPH table: the 2-D rows of the solver's default batch (7 cases, committed
 // under data/outcomes/default_impacts_2d/). Its data contradict the 3-D correlations
-// (β_max ≈ 5–6.5, every case splashes), so the fit must fall back to the published
-// correlations where that happens, say why (naming the coefficient, its value and the allowed
-// range), and never throw.
+// (β_max ≈ 5, every case splashes), so the fit must fall back to the published correlations
+// where that happens, say why (naming the coefficient, its value and the allowed range), and
+// never throw.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,35 +34,21 @@ nlohmann::json submodelReport(const fit::FitResult& r, const std::string& sub) {
   return nlohmann::json::parse(r.spec.fitQualityJson)["submodels"][sub];
 }
 
-TEST(RealTableFit, TwoDimensionalDefaultBatchFitsAndBetaMaxFallsBackToLaanSayingWhy) {
+TEST(RealTableFit, TwoDimensionalDefaultBatchFitsAndBetaMaxFallsBackToLaanNamingTheViolation) {
   fit::FitResult r;
   ASSERT_NO_THROW(r = fitDefaultBatch());
-  // Two of the three planar dry drops are still spreading at t* = 3, and the third has
-  // β_max Re^-1/5 ≥ 1, which Laan's Padé form cannot reach.
+  // Laan's Padé form cannot reach β_max Re^-1/5 ≥ 1 (the planar dry drop at 1 m/s): the
+  // unconstrained fit wants A0 < 0.
   const auto j = submodelReport(r, "beta_max");
   EXPECT_FALSE(j["fitted"].get<bool>());
+  EXPECT_LT(j["rejected_fit"]["A0"].get<double>(), 0);
   const std::string note = j["note"];
-  EXPECT_NE(note.find("2 rows left out: beta_max not reached by the end of the run"), std::string::npos) << note;
-  EXPECT_NE(note.find("above the ceiling of Laan's form"), std::string::npos) << note;
+  EXPECT_NE(note.find("constraint violation: beta_max.A0 = -"), std::string::npos) << note;
+  EXPECT_NE(note.find("outside its allowed range [0, inf]"), std::string::npos) << note;
+  EXPECT_NE(note.find("Laan"), std::string::npos) << note;
   EXPECT_DOUBLE_EQ(r.spec.parameter("beta_max.A0").value, 1.24);  // Laan et al. 2014
   EXPECT_DOUBLE_EQ(r.spec.parameter("beta_max.A1").value, 0.0);
   EXPECT_NE(r.summary.find("beta_max: NOT FITTED"), std::string::npos) << r.summary;
-}
-
-TEST(RealTableFit, AFitOutsideTheAllowedRangeFallsBackNamingTheCoefficientItsValueAndTheRange) {
-  const fit::FitResult r = fitDefaultBatch();
-  // The four wet rows (N_s = 2, 3, 5, 6 at K = 667-4745, two of them below Cossali's K_c,
-  // kept because the table's threshold is not fitted) give a negative exponent on
-  // X/X_c - 1: refused, Bai & Gosman's shape kept.
-  const auto j = submodelReport(r, "secondary_number");
-  EXPECT_FALSE(j["fitted"].get<bool>());
-  EXPECT_LT(j["rejected_fit"]["e"].get<double>(), 0);
-  const std::string note = j["note"];
-  EXPECT_NE(note.find("constraint violation: secondary_number.e = -"), std::string::npos) << note;
-  EXPECT_NE(note.find("outside its allowed range [0, 10]"), std::string::npos) << note;
-  EXPECT_NE(note.find("Bai & Gosman"), std::string::npos) << note;
-  EXPECT_DOUBLE_EQ(r.spec.parameter("secondary_number.c").value, 5);
-  EXPECT_DOUBLE_EQ(r.spec.parameter("secondary_number.e").value, 1);
 }
 
 TEST(RealTableFit, AllSplashLabelsKeepThePublishedThresholdsAndSayWhereTheDataLie) {
@@ -79,7 +65,7 @@ TEST(RealTableFit, AllSplashLabelsKeepThePublishedThresholdsAndSayWhereTheDataLi
   EXPECT_DOUBLE_EQ(r.spec.parameter("splash_threshold_dry.threshold").value, 57.7);  // Mundo et al. 1995
 }
 
-TEST(RealTableFit, CensoredTimesAreLeftOut) {
+TEST(RealTableFit, CensoredTimesAndSplashRowsWithoutDropletsAreLeftOut) {
   const fit::FitResult r = fitDefaultBatch();
   // Every wet case's t*_Hmax is the end of its run (t* = 2): nothing left to fit.
   const auto th = submodelReport(r, "crown_height_time");
@@ -87,11 +73,11 @@ TEST(RealTableFit, CensoredTimesAreLeftOut) {
   EXPECT_NE(th["note"].get<std::string>().find("4 rows left out: t_star_H_max at the end of the run (censored)"),
             std::string::npos)
       << th["note"];
-  const auto tb = submodelReport(r, "beta_max_time");
-  EXPECT_FALSE(tb["fitted"].get<bool>());
-  EXPECT_NE(tb["note"].get<std::string>().find("2 rows left out: t_star_max at the end of the run (censored)"),
-            std::string::npos)
-      << tb["note"];
+  // Two planar dry drops splashed (the tracker counted a droplet) but end with none in the
+  // air (N_s = 0: what flew landed on the wall): their label and count disagree, so the
+  // count's fit leaves them out.
+  const auto n = submodelReport(r, "secondary_number");
+  EXPECT_NE(n["note"].get<std::string>().find("2 rows labelled splash with N_s = 0"), std::string::npos) << n["note"];
 }
 
 TEST(RealTableFit, EveryCoefficientIsInsideItsRangeWithAFiniteStandardError) {
