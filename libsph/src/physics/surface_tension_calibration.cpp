@@ -148,13 +148,14 @@ std::vector<WettingPoint> SurfaceTensionCalibration::wetting(const CalibrationKe
 }
 
 std::vector<Real> SurfaceTensionCalibration::wettingResolutions(const CalibrationKey& key) const {
+  const std::vector<WettingPoint> points = wetting(key);
   std::vector<Real> radii;
-  for (const auto& w : wetting(key)) {
+  for (const auto& w : points) {
     const bool known = std::any_of(radii.begin(), radii.end(),
                                    [&](Real r) { return std::abs(r - w.radius) < kRatioTolerance; });
     if (known) continue;
     std::vector<Real> lambdas;  // distinct wall ratios measured at this resolution
-    for (const auto& v : wetting(key)) {
+    for (const auto& v : points) {
       if (std::abs(v.radius - w.radius) >= kRatioTolerance) continue;
       const bool seen = std::any_of(lambdas.begin(), lambdas.end(),
                                     [&](Real l) { return std::abs(l - v.wallRatio) < kRatioTolerance; });
@@ -206,16 +207,16 @@ Real SurfaceTensionCalibration::wallRatio(const CalibrationKey& key, Real contac
     throw Error("wetting calibration: the drop resolution R/dx must be > 0, got " + formatNumber(dropRadiusOverDx));
   }
   // λ of the curve measured at drop resolution r.
+  const std::vector<WettingPoint> points = wetting(key);
   const auto lambdaAt = [&](Real r) {
     std::vector<std::pair<Real, Real>> curve;  // (λ, θ), the starting shapes averaged
-    for (const auto& w : wetting(key)) {
+    for (const auto& w : points) {
       if (std::abs(w.radius - r) >= kRatioTolerance) continue;
       if (!curve.empty() && std::abs(curve.back().first - w.wallRatio) < kRatioTolerance) continue;
       Real sum = 0.0;
       int count = 0;
-      for (const auto& v : m_wetting) {
-        if (sameKey(v.key, key) && std::abs(v.radius - r) < kRatioTolerance &&
-            std::abs(v.wallRatio - w.wallRatio) < kRatioTolerance) {
+      for (const auto& v : points) {
+        if (std::abs(v.radius - r) < kRatioTolerance && std::abs(v.wallRatio - w.wallRatio) < kRatioTolerance) {
           sum += v.contactAngle;
           ++count;
         }
