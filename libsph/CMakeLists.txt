@@ -7,6 +7,7 @@ add_library(sph
   src/particles/particle_set.cpp
   src/particles/lattice.cpp
   src/neighbours/neighbour_search.cpp
+  src/neighbours/simd.cpp
   src/physics/continuity.cpp
   src/physics/pressure_gradient.cpp
   src/physics/morris_viscosity.cpp
@@ -40,6 +41,10 @@ add_library(sph
   src/simulation/impact_case.cpp
 )
 add_library(sph::sph ALIAS sph)
+# The lane-wise batch kernels promise the scalar formulas' digits at every vector width: no
+# product may be contracted into a fused multiply-add there (GCC contracts by default, and
+# the AVX-512 region has FMA instructions).
+set_source_files_properties(src/neighbours/simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 sph_add_git_commit_source(sph sph)
 
 # The measured surface-tension calibrations (data/calibration/*.csv) are compiled into the

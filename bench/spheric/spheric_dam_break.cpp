@@ -29,6 +29,7 @@
 #include <unistd.h>
 
 #include "sph/core/version.hpp"
+#include "sph/neighbours/simd.hpp"
 #include "sph/simulation/simulation.hpp"
 
 namespace {
@@ -101,7 +102,8 @@ std::string cpuModel() {
 
 void usage() {
   std::cerr << "usage: sph_spheric_dam_break [--dp M] [--threads N] [--end-time S] [--walls adami-2012|dynamic-boundary]"
-               " [--out FILE.json]\n";
+               " [--simd scalar|sse2|avx2|avx512] [--out FILE.json]\n"
+               "  --simd: the vector width of the pair-batch kernels (default: the widest this CPU has)\n";
 }
 
 }  // namespace
@@ -124,6 +126,14 @@ int main(int argc, char** argv) {
     else if (a == "--end-time") endTime = std::stod(value());
     else if (a == "--walls") walls = value();
     else if (a == "--out") out = value();
+    else if (a == "--simd") {
+      try {
+        sph::simd::setActive(sph::simd::parse(value()));
+      } catch (const std::exception& e) {
+        std::cerr << "--simd: " << e.what() << "\n";
+        return 2;
+      }
+    }
     else {
       usage();
       return 2;
@@ -167,7 +177,7 @@ int main(int argc, char** argv) {
   std::snprintf(json, sizeof json,
                 "{\n  \"benchmark\": \"spheric-test2-dam-break\",\n  \"version\": \"%s\",\n  \"git_commit\": \"%s\",\n"
                 "  \"host\": \"%s\",\n  \"cpu\": \"%s\",\n  \"cpus\": %u,\n  \"kernel_release\": \"%s\",\n"
-                "  \"dp_m\": %.6g,\n  \"threads\": %d,\n  \"walls\": \"%s\",\n  \"end_time_s\": %.9g,\n"
+                "  \"dp_m\": %.6g,\n  \"threads\": %d,\n  \"simd\": \"%s\",\n  \"walls\": \"%s\",\n  \"end_time_s\": %.9g,\n"
                 "  \"fluid_particles\": %zu,\n  \"wall_particles\": %zu,\n  \"steps\": %.0f,\n"
                 "  \"list_rebuilds\": %ld,\n  \"setup_s\": %.6g,\n  \"wall_s\": %.6g,\n  \"cpu_s\": %.6g,\n"
                 "  \"fluid_particle_steps_per_cpu_s\": %.6g,\n"
@@ -176,7 +186,8 @@ int main(int argc, char** argv) {
                 "  \"candidates_per_fluid_particle\": %.4g,\n  \"max_speed_m_per_s\": %.6g,\n"
                 "  \"max_density_error\": %.17g,\n  \"kinetic_energy_J\": %.17g\n}\n",
                 sph::kVersion, sph::kGitCommit, hostName().c_str(), cpuModel().c_str(),
-                std::thread::hardware_concurrency(), un.release, dp, threads, walls.c_str(), sim.time(), fluid,
+                std::thread::hardware_concurrency(), un.release, dp, threads,
+                sph::simd::name(sph::simd::active()).c_str(), walls.c_str(), sim.time(), fluid,
                 ps.wallCount(), steps, sim.neighbours().rebuilds() - rebuilds0, setup, wall, cpu,
                 static_cast<double>(fluid) * steps / cpu, sim.time() / wall, fps,
                 fps / threads, within / static_cast<double>(fluid), candidates / static_cast<double>(fluid),

@@ -1,5 +1,6 @@
 sph_add_test(kernel_test LABELS unit SOURCES kernel/kernel_test.cpp)
 sph_add_test(neighbour_search_test LABELS unit SOURCES neighbours/neighbour_search_test.cpp)
+sph_add_test(simd_test LABELS unit SOURCES neighbours/simd_test.cpp)
 sph_add_test(particles_test LABELS unit SOURCES particles/lattice_test.cpp)
 sph_add_test(symmetry_planes_test LABELS unit SOURCES boundary/symmetry_planes_test.cpp)
 sph_add_test(fused_terms_test LABELS unit SOURCES physics/fused_terms_test.cpp)

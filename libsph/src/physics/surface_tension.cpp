@@ -63,33 +63,10 @@ void TartakovskyMeakin2005Force::addAcceleration(const PairContext& ctx, std::sp
 }
 
 void evaluateShapeOverDistance(PairBatch& batch, Real inverseRange) {
-  const std::size_t n = batch.size;
-  Real* r2 = batch.r2.data();
-  Real* r = batch.r.data();
-  Real* f = batch.F.data();
-#if defined(__SSE2__)
-  // tartakovskyMeakinShape's operations lane-wise, two pairs at a time.
-  const auto& c = detail::kTartakovskyMeakinShape;
-  if (n % 2 == 1) r2[n] = r2[n - 1];  // padding lane, ignored
-  const __m128d vInv = _mm_set1_pd(inverseRange), two = _mm_set1_pd(2.0), one = _mm_set1_pd(1.0);
-  for (std::size_t k = 0; k < n; k += 2) {
-    const __m128d vr = _mm_sqrt_pd(_mm_loadu_pd(&r2[k]));
-    const __m128d u = _mm_sub_pd(_mm_mul_pd(two, _mm_mul_pd(vr, vInv)), one);
-    const __m128d u2 = _mm_mul_pd(u, u);
-    __m128d even = _mm_set1_pd(c[24]), odd = _mm_set1_pd(c[25]);
-    for (int j = 22; j >= 0; j -= 2) {
-      even = _mm_add_pd(_mm_mul_pd(even, u2), _mm_set1_pd(c[static_cast<std::size_t>(j)]));
-      odd = _mm_add_pd(_mm_mul_pd(odd, u2), _mm_set1_pd(c[static_cast<std::size_t>(j + 1)]));
-    }
-    _mm_storeu_pd(&r[k], vr);
-    _mm_storeu_pd(&f[k], _mm_div_pd(_mm_add_pd(even, _mm_mul_pd(u, odd)), vr));
-  }
-#else
-  for (std::size_t k = 0; k < n; ++k) {
-    r[k] = std::sqrt(r2[k]);
-    f[k] = tartakovskyMeakinShape(r[k] * inverseRange) / r[k];
-  }
-#endif
+  // tartakovskyMeakinShape's polynomial lane-wise (simd.hpp).
+  batch.padLanes();
+  simd::polynomialShapeOverDistance(batch.r2.data(), batch.r.data(), batch.F.data(), batch.size, inverseRange,
+                                    detail::kTartakovskyMeakinShape.data());
 }
 
 std::vector<std::string> surfaceTensionNames() { return {"tartakovsky-meakin-2005", "csf-free-surface"}; }

@@ -1,8 +1,8 @@
 #pragma once
 /// @file A particle's neighbour row as a batch: the pairs inside the cutoff gathered into
 /// contiguous arrays (separation, r, kernel gradient factor F), so that the square roots and
-/// kernel evaluations run two at a time (SSE2) and the pair sums that follow run without a
-/// branch per candidate.
+/// kernel evaluations run lane-wise (2, 4 or 8 at a time: sph/neighbours/simd.hpp) and the
+/// pair sums that follow run without a branch per candidate.
 ///
 /// The batch keeps the row's order and evaluates every pair with the same IEEE operations
 /// in the same order as the scalar pair loop (forEachNeighbour + Kernel::gradFactor), so
@@ -12,13 +12,11 @@
 #include <cstdint>
 #include <span>
 #include <vector>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "sph/core/types.hpp"
 #include "sph/kernel/cubic_spline.hpp"
 #include "sph/neighbours/domain.hpp"
+#include "sph/neighbours/simd.hpp"
 
 namespace sph {
 
@@ -32,14 +30,22 @@ struct PairBatch {
   std::vector<Real> F;           ///< (dW/dr)/r [1/m^(d+2)]
   std::size_t size = 0;
 
-  /// Room for a row of n candidates (plus one padding slot for the pairwise evaluation).
+  /// Room for a row of n candidates (plus the padding slots of the lane-wise evaluation).
   void reserve(std::size_t n) {
-    if (j.size() >= n + 1) return;
-    j.resize(n + 1);
-    xab.resize(n + 1);
-    r2.resize(n + 1);
-    r.resize(n + 1);
-    F.resize(n + 1);
+    const std::size_t room = n + simd::kMaxLanes;
+    if (j.size() >= room) return;
+    j.resize(room);
+    xab.resize(room);
+    r2.resize(room);
+    r.resize(room);
+    F.resize(room);
+  }
+
+  /// Fills the padding slots after entries [0, size) with the last entry's r² (a positive
+  /// value, so the ignored lanes stay finite).
+  void padLanes() {
+    if (size == 0) return;
+    for (std::size_t k = size; k < size + simd::kMaxLanes - 1; ++k) r2[k] = r2[size - 1];
   }
 
 
@@ -69,35 +75,11 @@ struct PairBatch {
       F[k] = W.gradFactor(r[k]);
     }
   }
-  /// The cubic spline two pairs at a time: CubicSpline::gradFactor's operations, lane-wise.
+  /// The cubic spline lane-wise: CubicSpline::gradFactor's operations (simd.hpp).
   void evaluate(const kernel::CubicSpline& W) {
-#if defined(__SSE2__)
-    const Real invH = 1.0 / W.h();       // as CubicSpline stores it
-    const Real sigma = 0.25 * W.W(0.0);  // W(0) = 4 σ_d, exactly
-    if (size % 2 == 1) r2[size] = r2[size - 1];  // padding lane, ignored
-    const __m128d vInvH = _mm_set1_pd(invH), vSigma = _mm_set1_pd(sigma);
-    const __m128d one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
-    const __m128d minus3 = _mm_set1_pd(-3.0), minus12 = _mm_set1_pd(-12.0), nine = _mm_set1_pd(9.0);
-    for (std::size_t k = 0; k < size; k += 2) {
-      const __m128d vr = _mm_sqrt_pd(_mm_loadu_pd(&r2[k]));
-      const __m128d s = _mm_mul_pd(vr, vInvH);
-      const __m128d a = _mm_sub_pd(two, s);
-      // s < 1: σ (−12 + 9 s) / h²;  1 ≤ s < 2: σ (−3 (2 − s)²) / (h r);  s ≥ 2: 0.
-      const __m128d inner =
-          _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(vSigma, _mm_add_pd(minus12, _mm_mul_pd(nine, s))), vInvH), vInvH);
-      const __m128d outer =
-          _mm_div_pd(_mm_mul_pd(_mm_mul_pd(vSigma, _mm_mul_pd(_mm_mul_pd(minus3, a), a)), vInvH), vr);
-      const __m128d below1 = _mm_cmplt_pd(s, one), below2 = _mm_cmplt_pd(s, two);
-      const __m128d f = _mm_and_pd(below2, _mm_or_pd(_mm_and_pd(below1, inner), _mm_andnot_pd(below1, outer)));
-      _mm_storeu_pd(&r[k], vr);
-      _mm_storeu_pd(&F[k], f);
-    }
-#else
-    for (std::size_t k = 0; k < size; ++k) {
-      r[k] = std::sqrt(r2[k]);
-      F[k] = W.gradFactor(r[k]);
-    }
-#endif
+    padLanes();
+    // 1/h as CubicSpline stores it, and σ_d from W(0) = 4 σ_d (exact).
+    simd::cubicSplineGradFactors(r2.data(), r.data(), F.data(), size, 1.0 / W.h(), 0.25 * W.W(0.0));
   }
 };
 
