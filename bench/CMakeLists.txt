@@ -1,5 +1,6 @@
 add_subdirectory(throughput)
 add_subdirectory(spheric)
+add_subdirectory(impact)
 
 # The validation report programs (docs/validation.md): one executable per report, all in
 # build/<preset>/bench/validation/.

@@ -46,7 +46,7 @@ void sortIndices(std::uint32_t* v, std::size_t n, int bytes) {
 // One pass per row: rows are made in chunks of 512, in parallel, each chunk into its own
 // buffer of `chunkRows`, then copied into place once the offsets are known.
 template <class AppendRow>
-void assembleRows(std::size_t n, std::vector<std::vector<std::uint32_t>>& chunkRows, NeighbourList& list,
+void assembleRows(std::size_t n, std::vector<UninitialisedVector<std::uint32_t>>& chunkRows, NeighbourList& list,
                   AppendRow&& appendRow) {
   constexpr std::size_t kChunk = 512;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
@@ -54,7 +54,7 @@ void assembleRows(std::size_t n, std::vector<std::vector<std::uint32_t>>& chunkR
   list.offsets.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t k = 0; k < chunks; ++k) {
-    std::vector<std::uint32_t>& rows = chunkRows[k];
+    UninitialisedVector<std::uint32_t>& rows = chunkRows[k];
     rows.clear();
     const std::size_t end = std::min(n, (k + 1) * kChunk);
     for (std::size_t i = k * kChunk; i < end; ++i) {
@@ -67,7 +67,7 @@ void assembleRows(std::size_t n, std::vector<std::vector<std::uint32_t>>& chunkR
   list.indices.resize(list.offsets[n]);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < chunks; ++k) {
-    const std::vector<std::uint32_t>& rows = chunkRows[k];
+    const UninitialisedVector<std::uint32_t>& rows = chunkRows[k];
     std::copy(rows.begin(), rows.end(), list.indices.begin() + static_cast<std::ptrdiff_t>(list.offsets[k * kChunk]));
   }
 }
@@ -214,7 +214,7 @@ void NeighbourSearch::build(std::span<const Vec3> x) {
 
   // Appends to `out` the candidates of particle i (within cutoff + skin, j ≠ i; when i ≥
   // oneSided, j < oneSided within the one-sided cutoff + skin), in ascending index.
-  auto scan = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+  auto scan = [&](std::size_t i, UninitialisedVector<std::uint32_t>& out) {
     if (i >= m_emptyBegin && i < m_emptyEnd) return;
     const std::size_t limit = i >= oneSided ? oneSided : n;
     const CellBins& bins = i >= oneSided && oneSidedBins ? m_low : m_all;
@@ -297,7 +297,7 @@ void NeighbourSearch::buildInner(std::span<const Vec3> x) {
   // One-sided rows already at or inside the inner reach are copied as they are.
   const bool copyOneSided = m_oneSidedCutoff <= m_innerCutoff;
   const bool periodic = m_domain.anyPeriodic();
-  assembleRows(n, m_chunkRows, m_inner, [&](std::size_t i, std::vector<std::uint32_t>& rows) {
+  assembleRows(n, m_chunkRows, m_inner, [&](std::size_t i, UninitialisedVector<std::uint32_t>& rows) {
     const auto row = m_list.of(i);
     if (i >= oneSided && copyOneSided) {
       rows.insert(rows.end(), row.begin(), row.end());

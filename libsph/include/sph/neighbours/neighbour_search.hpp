@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "sph/core/default_init_allocator.hpp"
 #include "sph/core/types.hpp"
 #include "sph/neighbours/domain.hpp"
 
@@ -16,7 +17,7 @@ namespace sph {
 /// pair closer than the cutoff is present until some particle has moved more than skin/2.
 struct NeighbourList {
   std::vector<std::size_t> offsets;  ///< size n + 1
-  std::vector<std::uint32_t> indices;
+  UninitialisedVector<std::uint32_t> indices;  ///< every entry written by the build
 
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {indices.data() + offsets[i], offsets[i + 1] - offsets[i]};
@@ -130,7 +131,7 @@ class NeighbourSearch {
   std::vector<std::uint32_t> m_cellOfParticle;  // scratch of bin()
   CellBins m_all;  // every particle, for the complete rows
   CellBins m_low;  // particles below m_oneSidedFrom on a grid of the one-sided reach, for the one-sided rows
-  std::vector<std::vector<std::uint32_t>> m_chunkRows;  // per-chunk scratch of build()
+  std::vector<UninitialisedVector<std::uint32_t>> m_chunkRows;  // per-chunk scratch of build()
   NeighbourList m_list;
   NeighbourList m_inner;  // m_list filtered to m_innerCutoff + skin, when m_innerCutoff > 0
   Real m_innerCutoff = 0.0;
