@@ -34,6 +34,7 @@ def main(path):
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     per_core_1t = {}
     all_1t = {}
+    median_1t = {}  # fluid particle-steps/s per core of the median repetition, 1 thread
     for b in rows:
         fluid = int(b["fluid"])
         threads = int(b["threads"])
@@ -42,6 +43,7 @@ def main(path):
         if threads == 1:
             per_core_1t[fluid] = b["per_core"]
             all_1t[fluid] = everything
+            median_1t[fluid] = b["per_core"] * b["real_time"] / medians[b["run_name"]]
         lines.append(f"| {fluid:,} | {int(b['walls']):,} | {threads} | {ms:.1f} ({medians[b['run_name']]:.1f}) | "
                      f"{b['fluid_particle_steps_per_s']:.3g} | "
                      f"{b['per_core']:.3g} | {everything:.3g} | {b['candidates_per_particle']:.1f} | "
@@ -51,7 +53,9 @@ def main(path):
         alo, ahi = min(all_1t.values()), max(all_1t.values())
         lines += ["", f"At 1 thread the throughput per fluid particle varies by {100 * (hi / lo - 1):.0f} % and per "
                       f"particle (fluid + wall) by {100 * (ahi / alo - 1):.0f} % between {min(per_core_1t):,} and "
-                      f"{max(per_core_1t):,} fluid particles (target: cost flat within 25 %)."]
+                      f"{max(per_core_1t):,} fluid particles (target: cost flat within 25 %); by the median "
+                      f"repetitions, per fluid particle by "
+                      f"{100 * (max(median_1t.values()) / min(median_1t.values()) - 1):.0f} %."]
     doc = DOC.read_text()
     doc = re.sub(r"<!-- THROUGHPUT -->.*<!-- /THROUGHPUT -->",
                  "<!-- THROUGHPUT -->\n" + "\n".join(lines) + "\n<!-- /THROUGHPUT -->", doc, flags=re.S)
