@@ -793,7 +793,8 @@ class Report:
                "Target (the seed paper; Cossali et al. 2004): H_c,max and t*_Hmax both rise with the impact speed. "
                "Measured: the least-squares slopes of H_c,max/D0 and t*_Hmax against U over the cases with a crown "
                "(at least 3); pass when both are positive. A maximum at the last frame (t*_Hmax = t*_end) is a "
-               "lower bound and is marked ≥; † marks a maximum reached after the crown-base series jumped "
+               "lower bound and is marked ≥; with one in the series the slopes are not judged (undetermined: "
+               "the crown was still rising, the case needs a longer run); † marks a maximum reached after the crown-base series jumped "
                "(section 5), i.e. possibly set by splashed liquid that landed on the film rather than by the "
                "crown (outcomes.md counts any main-body liquid above the film at r > D0/2 as crown).", "",
                "| liquid | film h_f/D | D/Δx | U [m/s]: H_c,max/D0 @ t*_Hmax | slope H [s/m] | slope t* [s/m] | result |",
@@ -824,6 +825,16 @@ class Report:
                 res = PASS if sh > 0 and st > 0 else FAIL
                 note = "" if res == PASS else ", ".join(
                     s for s, bad in (("H_c,max does not rise", sh <= 0), ("t*_Hmax does not rise", st <= 0)) if bad)
+                # A maximum at the last frame is only a lower bound on H_c,max and on t*_Hmax: with
+                # one of those the slopes say nothing about the maxima (the crown was still rising).
+                censored = [c for c in ran if c["t_star_H_max"] >= c["t_star_end"] - 1e-6]
+                if censored:
+                    res = "undetermined"
+                    ends = ", ".join(sorted({f"{c['t_star_end']:g}" for c in censored}))
+                    note = (f"H_c still rising at t*_end in {len(censored)} of {len(ran)} crown cases "
+                            f"(t*_end = {ends}): their "
+                            f"maxima and times are lower bounds, so the slopes are not judged; the cases need "
+                            f"longer runs")
                 if missing:
                     res = "incomplete" if res == PASS else res
                     note = (note + "; " if note else "") + "; ".join(missing)

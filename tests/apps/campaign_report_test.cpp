@@ -148,7 +148,7 @@ json wetCase(const std::string& name, const std::string& liquid, double rho, dou
               {"h_f", delta * d0}, {"sweep_film_thickness", delta * d0}, {"resolution", 16}, {"t_star_end", 3.0},
               {"We", we}, {"Re", rho * u * d0 / mu}, {"Oh", oh}, {"K", k}, {"delta", delta}, {"beta_laan", nullptr},
               {"K_cossali", sph::cossaliSplashThreshold(delta)}, {"regime", splash ? "splash" : "crown"},
-              {"beta_max", 8.0}, {"beta_max_reached", 0}, {"H_c_max", 0.3 * d0 * u}, {"t_star_H_max", u},
+              {"beta_max", 8.0}, {"beta_max_reached", 0}, {"H_c_max", 0.3 * d0 * u}, {"t_star_H_max", 0.5 * u},
               {"N_s_counted", splash ? std::round(k / 500.0) : 0.0}, {"time_series", ts}};
 }
 
@@ -266,6 +266,25 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
       EXPECT_NE(r[4], "pass") << r[0] << " at " << r[2];
     }
   }
+}
+
+TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
+  // The same water series, but every crown still rising when the run ends (t*_Hmax = t*_end,
+  // as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima are lower bounds, so
+  // the report must not judge the slopes.
+  const fs::path d = workDir("censored");
+  json cases = json::array();
+  for (double we : {150.0, 200.0, 230.0, 300.0, 400.0}) {
+    json c = wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, 2400);
+    c["t_star_H_max"] = c["t_star_end"];
+    cases.push_back(c);
+  }
+  writeTable(d / "res16", cases);
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const auto t = targets(d / "docs");
+  std::string note;
+  EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16", &note), "undetermined") << note;
+  EXPECT_TRUE(contains(note, "H_c still rising at t*_end in 5 of 5 crown cases")) << note;
 }
 
 /// A markdown table row's cells (without the outer pipes), trimmed.
