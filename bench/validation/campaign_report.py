@@ -723,6 +723,7 @@ class Report:
                "| vs K_c | result |",
                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         self.onsets = []
+        causes = []
         for L in self.levels:
             groups = self.groups(L)
             if not groups:
@@ -758,6 +759,7 @@ class Report:
                     onset, bracket = None, f"> {ks[-1]:.0f}"
                     if ks[-1] >= kc * (1 + COSSALI_TOL):
                         res, note = FAIL, f"no splash up to K = {ks[-1]:.0f} = {pct(ks[-1] / kc - 1)} of K_c"
+                        causes.append(self.no_splash_causes(L, liquid, hfd, ran, kc))
                     else:
                         res, note = "undetermined", "no splash in the range; it ends below K_c (1 + tol)"
                 elif hi_i == 0:  # everything splashes
@@ -784,8 +786,35 @@ class Report:
                 md.append(f"| {liquid} | {hfd:g} | {L} | {delta:.3f} | {fmt(ran[0].oh, 3)} | {listing} | {bracket} | "
                           f"{fmt(onset, 4)} | {kc:.0f} | {pct(onset / kc - 1) if onset else '–'} | {res}"
                           f"{' (' + note + ')' if note else ''} |")
+        if causes:
+            md += ["", "Where no case splashes although the range passes K_c (1 + tol), what the tables say about "
+                       "the cause (computed from the cases; no physical input was changed to move the onset):", ""]
+            md += causes
         md += ["", "![splash onset](img/campaign_splash_onset.png)", ""]
         self.plot_splash_onset()
+
+    @staticmethod
+    def no_splash_causes(L, liquid, hfd, ran, kc):
+        """One bullet: the facts of a no-splash miss that point at its cause (run length,
+        resolution, the liquid left on the wall), computed from the cases."""
+        crowns = [c for c in ran if c["H_c_max"] > CROWN_FORMED_H * c["D0"]]
+        rising = [c for c in crowns if c["t_star_H_max"] >= c["t_star_end"] - 1e-6]
+        above = [c for c in ran if c["K"] >= kc]
+        parts = []
+        if rising:
+            ends = ", ".join(sorted({f"{c['t_star_end']:g}" for c in rising}))
+            parts.append(f"run length: the crown was still rising at the last frame (t*_end = {ends}) in "
+                         f"{len(rising)} of {len(crowns)} crown cases, so a rim break-up after t*_end is outside "
+                         f"the run")
+        # A secondary droplet of diameter 0.1 D0 spans 0.1 L particle spacings at D/Δx = L.
+        parts.append(f"resolution: at D/Δx = {L} a droplet of 0.1 D0 is {0.1 * L:.1f} Δx across "
+                     f"(about {math.pi / 6 * (0.1 * L) ** 3:.0f} particles); the finer levels test this")
+        fragments = [c for c in above if c["N_deposited"] > 0]
+        if fragments:
+            parts.append("liquid pieces left on the film or wall apart from the main body (deposited, not splashed): "
+                         + ", ".join(f"K = {c['K']:.0f}: {c['N_deposited']:.0f}" for c in fragments))
+        parts.append("no gas phase (the air under the rim is not modelled)")
+        return f"- {liquid}, h_f/D = {hfd:g}, D/Δx = {L}: " + "; ".join(parts) + "."
 
     def crown_height(self):
         md = self.md

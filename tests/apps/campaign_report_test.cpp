@@ -269,13 +269,14 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
 }
 
 TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
-  // The same water series, but every crown still rising when the run ends (t*_Hmax = t*_end,
-  // as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima are lower bounds, so
-  // the report must not judge the slopes.
+  // The same water series, but no case splashes and every crown is still rising when the run
+  // ends (t*_Hmax = t*_end, as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima
+  // are lower bounds, so the report must not judge the slopes, and the onset miss (no splash
+  // up to K = 4320, 87 % above K_c) must name the run length among its causes.
   const fs::path d = workDir("censored");
   json cases = json::array();
   for (double we : {150.0, 200.0, 230.0, 300.0, 400.0}) {
-    json c = wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, 2400);
+    json c = wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, 1.0e9);
     c["t_star_H_max"] = c["t_star_end"];
     cases.push_back(c);
   }
@@ -285,6 +286,11 @@ TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermi
   std::string note;
   EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16", &note), "undetermined") << note;
   EXPECT_TRUE(contains(note, "H_c still rising at t*_end in 5 of 5 crown cases")) << note;
+  EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water", "16", &note), "FAIL") << note;
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  EXPECT_TRUE(contains(md, "- water, h_f/D = 0.1, D/Δx = 16: run length: the crown was still rising at the last "
+                           "frame (t*_end = 3) in 5 of 5 crown cases"))
+      << md;
 }
 
 /// A markdown table row's cells (without the outer pipes), trimmed.
