@@ -773,6 +773,8 @@ class Report:
                     onset = math.sqrt(k_lo * k_hi)
                     bracket = f"{k_lo:.0f}–{k_hi:.0f}"
                     res, dev, note = within_rel(onset, kc, COSSALI_TOL)
+                    if res == FAIL and onset > kc:
+                        causes.append(self.no_splash_causes(L, liquid, hfd, ran, kc))
                     if any(splash[:hi_i]):
                         note = (note + "; " if note else "") + "splash also below the onset at K = " + \
                                ", ".join(f"{k:.0f}" for k, s in zip(ks[:hi_i], splash[:hi_i]) if s)
@@ -787,16 +789,17 @@ class Report:
                           f"{fmt(onset, 4)} | {kc:.0f} | {pct(onset / kc - 1) if onset else '–'} | {res}"
                           f"{' (' + note + ')' if note else ''} |")
         if causes:
-            md += ["", "Where no case splashes although the range passes K_c (1 + tol), what the tables say about "
-                       "the cause (computed from the cases; no physical input was changed to move the onset):", ""]
+            md += ["", "Where the onset lies above K_c (1 + tol), what the tables say about the cause (computed "
+                       "from the cases; no physical input was changed to move the onset):", ""]
             md += causes
         md += ["", "![splash onset](img/campaign_splash_onset.png)", ""]
         self.plot_splash_onset()
 
     @staticmethod
     def no_splash_causes(L, liquid, hfd, ran, kc):
-        """One bullet: the facts of a no-splash miss that point at its cause (run length,
-        resolution, the liquid left on the wall), computed from the cases."""
+        """One bullet: the facts of a late onset (no splash, or splash only far above K_c) that
+        point at its cause (run length, resolution, the liquid left on the wall), computed
+        from the cases."""
         crowns = [c for c in ran if c["H_c_max"] > CROWN_FORMED_H * c["D0"]]
         rising = [c for c in crowns if c["t_star_H_max"] >= c["t_star_end"] - 1e-6]
         above = [c for c in ran if c["K"] >= kc]
