@@ -14,13 +14,11 @@
 // limits, which do not change while the drop spreads, so the projection holds to the extent
 // that the cost per step does (the neighbour rows grow a little as the film is disturbed);
 // the record says it is a projection.
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -28,19 +26,13 @@
 #include <omp.h>
 #endif
 
+#include "../bench_record.hpp"
 #include "sph/core/version.hpp"
 #include "sph/neighbours/simd.hpp"
 #include "sph/simulation/impact_case.hpp"
 #include "sph/simulation/simulation.hpp"
 
 namespace {
-
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 void usage() {
   std::cerr << "usage: sph_impact_bench [--resolution D/dx] [--speed U] [--film H_F] [--symmetry mirror|full]\n"
@@ -115,12 +107,12 @@ int main(int argc, char** argv) {
   }
   sph::Simulation sim(impact.config);
   const auto t1 = clock::now();
-  const double cpu0 = cpuSeconds();
+  const double cpu0 = bench::cpuSeconds();
   const double time0 = sim.time();
   const long rebuilds0 = sim.neighbours().rebuilds();
   for (long s = 0; s < steps; ++s) sim.step();
   const auto t2 = clock::now();
-  const double cpu = cpuSeconds() - cpu0;
+  const double cpu = bench::cpuSeconds() - cpu0;
   const double setup = std::chrono::duration<double>(t1 - t0).count();
   const double wall = std::chrono::duration<double>(t2 - t1).count();
   const double meanDt = (sim.time() - time0) / static_cast<double>(steps);
@@ -139,6 +131,7 @@ int main(int argc, char** argv) {
   std::snprintf(
       json, sizeof json,
       "{\n  \"benchmark\": \"wet-wall-impact-3d\",\n  \"version\": \"%s\",\n  \"git_commit\": \"%s\",\n"
+      "  \"host\": \"%s\",\n  \"cpu\": \"%s\",\n"
       "  \"threads\": %d,\n  \"simd\": \"%s\",\n  \"resolution\": %.6g,\n  \"speed_m_per_s\": %.6g,\n"
       "  \"film_thickness_m\": %.6g,\n  \"symmetry\": \"%s\",\n  \"skin_ratio\": %.6g,\n"
       "  \"fluid_particles\": %zu,\n  \"mirror_ghosts\": %zu,\n  \"wall_particles\": %zu,\n"
@@ -148,19 +141,10 @@ int main(int argc, char** argv) {
       "  \"fluid_particle_steps_per_cpu_s\": %.6g,\n  \"particle_steps_per_s_per_core\": %.6g,\n"
       "  \"candidates_per_fluid_particle\": %.5g,\n  \"mean_dt_s\": %.6g,\n  \"end_time_star\": %.6g,\n"
       "  \"end_time_s\": %.6g,\n  \"projected_steps\": %.0f,\n  \"projected_wall_s\": %.6g\n}\n",
-      sph::kVersion, sph::kGitCommit, threads, sph::simd::name(sph::simd::active()).c_str(), spec.resolution,
+      sph::kVersion, sph::kGitCommit, bench::hostName().c_str(), bench::cpuModel().c_str(), threads, sph::simd::name(sph::simd::active()).c_str(), spec.resolution,
       spec.speed, spec.filmThickness, spec.mirrorSymmetry ? "mirror" : "full", spec.numerics.skinRatio, owned, fluid - owned, walls,
       ps.size(), steps, sim.neighbours().rebuilds() - rebuilds0, setup, wall, cpu, secondsPerStep, ownedSteps / wall,
       ownedSteps / wall / threads, ownedSteps / cpu, allSteps / wall / threads, candidates / static_cast<double>(owned),
       meanDt, endTimeStar, endTime, projectedSteps, projectedSteps * secondsPerStep);
-  std::cout << json;
-  if (!out.empty()) {
-    std::ofstream f(out);
-    f << json;
-    if (!f) {
-      std::cerr << "cannot write " << out << "\n";
-      return 1;
-    }
-  }
-  return 0;
+  return bench::emitRecord(json, out);
 }

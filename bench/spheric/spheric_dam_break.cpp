@@ -17,17 +17,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <thread>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-#include <sys/resource.h>
 #include <sys/utsname.h>
-#include <unistd.h>
 
+#include "../bench_record.hpp"
 #include "sph/core/version.hpp"
 #include "sph/neighbours/simd.hpp"
 #include "sph/simulation/simulation.hpp"
@@ -71,33 +69,6 @@ sph::CaseConfig sphericDamBreak(sph::Real dp, const std::string& wallTreatment) 
   c.geometry.domain.max = Vec3(3.22 + margin, 1.0 + margin, 1.0 + margin);
   c.run.endTime = 1.0;
   return c;
-}
-
-// CPU time of the process (all threads, user + system) [s]: on a shared machine the wall
-// time includes the minutes other processes held the cores; the CPU time does not.
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-std::string hostName() {
-  char buf[256] = {0};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "?";
-  return buf;
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "?";
 }
 
 void usage() {
@@ -147,10 +118,10 @@ int main(int argc, char** argv) {
   sph::Simulation sim(sphericDamBreak(dp, walls));
   const auto t1 = clock::now();
   const long rebuilds0 = sim.neighbours().rebuilds();
-  const double cpu0 = cpuSeconds();
+  const double cpu0 = bench::cpuSeconds();
   sim.advanceTo(endTime);
   const auto t2 = clock::now();
-  const double cpu = cpuSeconds() - cpu0;
+  const double cpu = bench::cpuSeconds() - cpu0;
   const double setup = std::chrono::duration<double>(t1 - t0).count();
   const double wall = std::chrono::duration<double>(t2 - t1).count();
 
@@ -185,21 +156,12 @@ int main(int argc, char** argv) {
                 "  \"fluid_particle_steps_per_s_per_core\": %.6g,\n  \"neighbours_per_fluid_particle\": %.4g,\n"
                 "  \"candidates_per_fluid_particle\": %.4g,\n  \"max_speed_m_per_s\": %.6g,\n"
                 "  \"max_density_error\": %.17g,\n  \"kinetic_energy_J\": %.17g\n}\n",
-                sph::kVersion, sph::kGitCommit, hostName().c_str(), cpuModel().c_str(),
+                sph::kVersion, sph::kGitCommit, bench::hostName().c_str(), bench::cpuModel().c_str(),
                 std::thread::hardware_concurrency(), un.release, dp, threads,
                 sph::simd::name(sph::simd::active()).c_str(), walls.c_str(), sim.time(), fluid,
                 ps.wallCount(), steps, sim.neighbours().rebuilds() - rebuilds0, setup, wall, cpu,
                 static_cast<double>(fluid) * steps / cpu, sim.time() / wall, fps,
                 fps / threads, within / static_cast<double>(fluid), candidates / static_cast<double>(fluid),
                 stats.maxSpeed, stats.maxDensityError, stats.kineticEnergy);
-  std::cout << json;
-  if (!out.empty()) {
-    std::ofstream f(out);
-    f << json;
-    if (!f) {
-      std::cerr << "cannot write " << out << "\n";
-      return 1;
-    }
-  }
-  return 0;
+  return bench::emitRecord(json, out);
 }
