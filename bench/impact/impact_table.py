@@ -4,13 +4,13 @@ the JSON records of sph_impact_bench (bench/run_impact_bench.sh): per (resolutio
 the fastest repetition by wall time, with the median beside it, and the wall time to t* = 5
 projected from it (issue 6's target: under 30 minutes on 2 cores for about 1M particles)."""
 import argparse
-import json
 import pathlib
-import re
+import sys
 import statistics
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-DOC = ROOT / "docs/performance.md"
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from bench_tables import grouped_records, write_block  # noqa: E402
+
 TARGET_S = 30 * 60
 
 
@@ -22,10 +22,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("records", nargs="+")
     args = ap.parse_args()
-    groups = {}
-    for path in args.records:
-        r = json.load(open(path))
-        groups.setdefault((r["resolution"], r["threads"]), []).append(r)
+    groups = grouped_records(args.records, lambda r: (r["resolution"], r["threads"]))
     first = next(iter(groups.values()))[0]
     reps = max(len(g) for g in groups.values())
     lines = [f"Solver {first['version']} commit {first['git_commit']}, built Release, pair-batch kernels "
@@ -48,13 +45,7 @@ def main():
             f"{b['fluid_particle_steps_per_s_per_core']:.3g} | {b['particle_steps_per_s_per_core']:.3g} | "
             f"{b['candidates_per_fluid_particle']:.0f} | {b['mean_dt_s']:.3g} | {b['projected_steps']:,.0f} | "
             f"{hours(b['projected_wall_s'])} | {b['projected_wall_s'] / TARGET_S:.1f}× |")
-    doc = DOC.read_text()
-    block = "<!-- IMPACT -->\n" + "\n".join(lines) + "\n<!-- /IMPACT -->"
-    if "<!-- IMPACT -->" in doc:
-        doc = re.sub(r"<!-- IMPACT -->.*<!-- /IMPACT -->", lambda _: block, doc, flags=re.S)
-    else:
-        doc += "\n" + block + "\n"
-    DOC.write_text(doc)
+    write_block("IMPACT", lines)
     print("\n".join(lines))
 
 

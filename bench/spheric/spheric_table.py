@@ -5,13 +5,13 @@ fastest repetition, with the median wall time beside it, against the DualSPHysic
 reference of issue 6 (dp = 0.02 m, 2 threads: 0.0233 s physical in 41.3 s, 192k fluid
 particle-steps/s per core)."""
 import argparse
-import json
 import pathlib
-import re
+import sys
 import statistics
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-DOC = ROOT / "docs/performance.md"
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from bench_tables import grouped_records, write_block  # noqa: E402
+
 REF_PHYS_PER_WALL = 0.0233 / 41.3
 REF_PER_CORE = 192e3
 
@@ -21,10 +21,7 @@ def main():
     ap.add_argument("--end-time", type=float, default=0.0233)
     ap.add_argument("records", nargs="+")
     args = ap.parse_args()
-    groups = {}
-    for path in args.records:
-        r = json.load(open(path))
-        groups.setdefault((r["dp_m"], r["threads"]), []).append(r)
+    groups = grouped_records(args.records, lambda r: (r["dp_m"], r["threads"]))
     first = next(iter(groups.values()))[0]
     reps = max(len(g) for g in groups.values())
     lines = [f"Machine: {first['host']}, {first['cpu']}, {first['cpus']} CPUs (a shared VM: other engineers "
@@ -56,13 +53,7 @@ def main():
     lines += ["", f"Reference (issue 6): DualSPHysics 5.4, dp = 0.02 m, 2 threads: {REF_PHYS_PER_WALL:.3g} physical s "
                   f"per wall s (0.0233 s in 41.3 s), {REF_PER_CORE:.3g} fluid particle-steps/s per core; target ≥ 4× "
                   f"both ({4 * REF_PHYS_PER_WALL:.3g} and {4 * REF_PER_CORE:.3g})."]
-    doc = DOC.read_text()
-    block = "<!-- SPHERIC -->\n" + "\n".join(lines) + "\n<!-- /SPHERIC -->"
-    if "<!-- SPHERIC -->" in doc:
-        doc = re.sub(r"<!-- SPHERIC -->.*<!-- /SPHERIC -->", lambda _: block, doc, flags=re.S)
-    else:
-        doc += "\n" + block + "\n"
-    DOC.write_text(doc)
+    write_block("SPHERIC", lines)
     print("\n".join(lines))
 
 
