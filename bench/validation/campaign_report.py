@@ -401,7 +401,7 @@ def yarin_weiss_fit(c):
 
 # ---------------------------------------------------------------------------------------------
 class Report:
-    def __init__(self, folders, levels, out, impact_bin=None, models=None):
+    def __init__(self, folders, levels, out, impact_bin=None, models=None, studies=()):
         self.levels = list(levels)
         self.out = pathlib.Path(out)
         self.root = ROOT
@@ -426,6 +426,13 @@ class Report:
             self.by_level[L] = [c for c in self.cases if c.level == L]
         self.targets = []        # (target, tolerance, level, Verdict)
         self.md = []
+        # Studies: the same cases as a level with one input changed (runlength_res24: t*_end),
+        # read beside the levels, never mixed into their targets.
+        self.studies = []
+        for f in studies:
+            rows, meta = read_folder(f)
+            if meta is not None:
+                self.studies.append((pathlib.Path(f), rows))
 
     # -- selections ---------------------------------------------------------------------------
     def dry(self, L, theta90=None):
@@ -875,6 +882,114 @@ class Report:
                           f"{' (' + note + ')' if note else ''} |")
         md += ["", "![crown height](img/campaign_crown_height.png)", ""]
         self.plot_crown_height()
+        self.run_length()
+
+    def partner(self, c):
+        """The level case that a study case repeats with another t*_end (same liquid, U, h_f,
+        resolution and angle), or None."""
+        L = c.level
+        for o in self.by_level.get(L, []):
+            if o.ok and o["liquid"] == c["liquid"] and abs(o["U"] - c["U"]) < 1e-9 and \
+                    abs(o["h_f"] - c["h_f"]) < 1e-12 and abs(o["theta_deg"] - c["theta_deg"]) < 1e-9 and \
+                    abs(o["t_star_end"] - c["t_star_end"]) > 1e-9:
+                return o
+        return None
+
+    @staticmethod
+    def first_splash_time(c):
+        """t* of the first frame that counted a secondary droplet (NaN when none did)."""
+        t, n = c.series.get("t_star"), c.series.get("N_s_counted")
+        if t is None or n is None:
+            return math.nan
+        hit = np.nonzero(np.nan_to_num(n) > 0)[0]
+        return float(t[hit[0]]) if hit.size else math.nan
+
+    @staticmethod
+    def crown_gap(a, b):
+        """Largest |H_c(a) − H_c(b)|/D0 over the frames both runs have (the same t*), and that t* range."""
+        ta, ha, tb, hb = (x.series.get(k) for x in (a, b) for k in ("t_star", "H_c"))
+        if ta is None or tb is None or ha is None or hb is None:
+            return math.nan, math.nan
+        end = min(np.nanmax(ta), np.nanmax(tb))
+        grid = ta[(ta >= 0) & (ta <= end + 1e-9)]
+        ia = np.interp(grid, ta, np.nan_to_num(ha))
+        ib = np.interp(grid, tb, np.nan_to_num(hb))
+        return float(np.max(np.abs(ia - ib)) / a["D0"]) if grid.size else math.nan, end
+
+    def run_length(self):
+        """§7's crowns peak at the last frame of a t*_end = 3 run: the same case run longer says
+        whether the crown peaks, and whether its rim breaks up, after the shorter run ended."""
+        md = self.md
+        pairs = [(c, self.partner(c)) for _, rows in self.studies for c in rows if c.ok and c.wet]
+        pairs = [(c, o) for c, o in pairs if o is not None]
+        md += ["### Run length: the same case run past t*_end = 3", ""]
+        if not pairs:
+            md += ["No run-length study has run (bench/validation/campaign/runlength_res24.json; "
+                   "`build/release/apps/sph-batch bench/validation/campaign/runlength_res24.json -o "
+                   "bench/validation/campaign/results/runlength_res24 --threads 2`).", ""]
+            return
+        md += ["A wet case of a level table repeated with a longer run (the study's batch file: the same inputs but "
+               "t*_end, so the lateral domain grows with the Yarin–Weiss radius at t*_end). Columns: the crown's "
+               "maximum and its time; the first frame that counted a secondary droplet; the droplets left at the end; "
+               "the splashed mass; the largest difference of H_c/D0 between the two runs over the frames both have "
+               "(same physics, different domain width: it should be small).", "",
+               "| case | D/Δx | K | t*_end | regime | H_c,max/D0 @ t*_Hmax | first droplet at t* | N_s at end (counted) "
+               "| splashed mass | max ΔH_c/D0 to t* = shorter end |",
+               "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for c, o in pairs:
+            gap, end = self.crown_gap(c, o)
+            for x in sorted((o, c), key=lambda y: y["t_star_end"]):
+                ts = self.first_splash_time(x)
+                peak = "≥" if x["t_star_H_max"] >= x["t_star_end"] - 1e-6 else ""
+                md.append(f"| {x.name} | {x.level} | {x['K']:.0f} | {x['t_star_end']:g} | {x['regime']} | "
+                          f"{x['H_c_max'] / x['D0']:.3f} @ {peak}{x['t_star_H_max']:.2f} | "
+                          f"{'–' if math.isnan(ts) else f'{ts:.2f}'} | {x['N_s']:.0f} ({x['N_s_counted']:.0f}) | "
+                          f"{x['splashed_mass_fraction'] * 100:.1f} % | "
+                          f"{'' if x is o else f'{gap:.3f} (t* ≤ {end:g})'} |")
+        md.append("")
+        for c, o in pairs:
+            short, long_ = sorted((o, c), key=lambda y: y["t_star_end"])
+            peaked = long_["t_star_H_max"] < long_["t_star_end"] - 1e-6
+            ts = self.first_splash_time(long_)
+            late = math.isfinite(ts) and ts > short["t_star_end"] + 1e-9
+            md.append(f"- **{long_.name} (K = {long_['K']:.0f}, D/Δx = {long_.level})**: "
+                      + (f"the crown peaks at t* = {long_['t_star_H_max']:.2f}, H_c,max/D0 = "
+                         f"{long_['H_c_max'] / long_['D0']:.3f} (the t*_end = {short['t_star_end']:g} run read "
+                         f"≥ {short['H_c_max'] / short['D0']:.3f})" if peaked else
+                         f"the crown is still rising at t*_end = {long_['t_star_end']:g} "
+                         f"(H_c/D0 = {long_['H_c_max'] / long_['D0']:.3f})")
+                      + "; " + (f"a secondary droplet first detaches at t* = {ts:.2f}, after the shorter run "
+                                f"ended: at this K the t*_end = {short['t_star_end']:g} runs miss a late splash"
+                                if late else
+                                f"the first secondary droplet is counted at t* = {ts:.2f}, inside the shorter run"
+                                if math.isfinite(ts) else
+                                f"no secondary droplet detaches up to t* = {long_['t_star_end']:g}"
+                                + (f": run length does not explain this case's missing splash (K {pct(long_['K'] / long_['K_cossali'] - 1)} "
+                                   f"from Cossali's K_c = {long_['K_cossali']:.0f})"
+                                   if long_["K"] > long_["K_cossali"] else
+                                   f" (K below Cossali's K_c = {long_['K_cossali']:.0f}: none expected)"))
+                      + ".")
+        md += ["", "![run length](img/campaign_run_length.png)", ""]
+        self.plot_run_length(pairs)
+
+    def plot_run_length(self, pairs):
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+        for c, o in pairs:
+            for x, ls in sorted(((o, "--"), (c, "-")), key=lambda y: y[0]["t_star_end"]):
+                lab = f"{x.name}, D/Δx={x.level}, t*_end={x['t_star_end']:g}"
+                t = x.series.get("t_star")
+                if t is None:
+                    continue
+                a1.plot(t, x.series["H_c"] / x["D0"], ls, label=lab)
+                a2.plot(t, x.series["N_s_counted"], ls, label=lab)
+        a1.set_ylabel("H_c / D0")
+        a2.set_ylabel("secondary droplets counted")
+        for a in (a1, a2):
+            a.set_xlabel("t*")
+            a.grid(alpha=0.3)
+        legend(a1, fontsize=6)
+        fig.tight_layout()
+        self.save(fig, "campaign_run_length.png")
 
     def after_crown_window(self, L, c):
         """H_c,max came after the crown-base series jumped (section 5's fit window ended)."""
@@ -1270,11 +1385,14 @@ def main():
                     help="resolutions D/dx the campaign has (a level without a table reads 'not run')")
     ap.add_argument("--impact-bin", default=str(ROOT / "build" / "release" / "libimpactmodel"),
                     help="folder with impact-fit and impact-eval (default: build/release/libimpactmodel)")
+    ap.add_argument("--studies", nargs="*", default=[],
+                    help="sph-batch folders of studies that repeat level cases with one input changed "
+                         "(results/runlength_res24); reported in their own subsection, not in the targets")
     ap.add_argument("--models", default=None,
                     help="where the fitted model goes (default OUT/models; run_campaign.sh: data/models)")
     a = ap.parse_args()
     levels = [int(x) for x in a.levels.split(",") if x]
-    Report(a.tables, levels, a.output, a.impact_bin, a.models).write()
+    Report(a.tables, levels, a.output, a.impact_bin, a.models, a.studies).write()
     print(f"campaign_report: wrote {pathlib.Path(a.output) / 'validation_campaign.md'}")
 
 

@@ -101,7 +101,12 @@ fi
 if [ "$run_report" = 1 ]; then
   dirs=()
   for L in 16 24 32 40 48; do dirs+=("$results/res$L"); done
+  # Studies (a level's cases with one input changed, e.g. runlength_res24: t*_end = 6) are
+  # reported in their own subsection, beside the levels.
+  studies=()
+  for s in "$results"/runlength_res*; do [ -d "$s" ] && studies+=("$s"); done
   "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --levels 16,24,32,40,48 \
+    --studies "${studies[@]}" \
     --impact-bin "$build/libimpactmodel" \
     --models "$models"
 fi

@@ -293,6 +293,66 @@ TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermi
       << md;
 }
 
+TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheShorterRun) {
+  // Two crowns of a level table (t*_end = 3, still rising at the end) repeated to t*_end = 6
+  // in a study folder, both above Cossali's K_c: in one the crown peaks at t* = 4.5 and a
+  // droplet detaches at t* = 4.2, after the short run ended; in the other it peaks too but
+  // nothing detaches. The report must pair each study case with its level case and say which
+  // of the two happened.
+  const fs::path d = workDir("runlength");
+  auto withSeries = [](json c, double tEnd, double peak, double firstDroplet) {
+    const double d0 = c["D0"];
+    json& ts = c["time_series"];
+    ts = json{{"t_star", json::array()}, {"H_c", json::array()}, {"N_s_counted", json::array()}};
+    for (int i = 0; i <= static_cast<int>(std::lround(tEnd * 10)); ++i) {
+      const double t = 0.1 * i;
+      ts["t_star"].push_back(t);
+      ts["H_c"].push_back(0.2 * d0 * (t <= peak ? t : 2 * peak - t));
+      ts["N_s_counted"].push_back(t >= firstDroplet - 1e-9 ? 1 : 0);
+    }
+    c["t_star_end"] = tEnd;
+    c["t_star_H_max"] = std::min(peak, tEnd);
+    c["H_c_max"] = 0.2 * d0 * std::min(peak, tEnd);
+    const bool splashed = firstDroplet <= tEnd;
+    c["regime"] = splashed ? "splash" : "crown";
+    c["N_s"] = splashed ? 1 : 0;
+    c["N_s_counted"] = splashed ? 1 : 0;
+    c["splashed_mass_fraction"] = splashed ? 0.02 : 0.0;
+    return c;
+  };
+  json level = json::array(), study = json::array();
+  for (double we : {230.0, 300.0}) {
+    const json c = wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, 1.0e9);
+    level.push_back(withSeries(c, 3.0, 4.5, 99.0));
+    study.push_back(withSeries(c, 6.0, 4.5, we > 250 ? 4.2 : 99.0));
+  }
+  writeTable(d / "res16", level);
+  writeTable(d / "runlength_res16", study);
+  const std::string cmd = "\"" + kPython + "\" \"" + kReport + "\" \"" + (d / "res16").string() + "\" --studies \"" +
+                          (d / "runlength_res16").string() + "\" --impact-bin \"" + std::string(SPH_IMPACT_BIN) +
+                          "\" --models \"" + (d / "docs" / "models").string() + "\" -o \"" + (d / "docs").string() + "\"";
+  ASSERT_EQ(run(cmd, d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  EXPECT_TRUE(contains(md, "**wet_water_We300 (K = ")) << md;
+  EXPECT_TRUE(contains(md, "the crown peaks at t* = 4.50, H_c,max/D0 = 0.900 (the t*_end = 3 run read ≥ 0.600); "
+                           "a secondary droplet first detaches at t* = 4.20, after the shorter run ended"))
+      << md;
+  EXPECT_TRUE(contains(md, "no secondary droplet detaches up to t* = 6: run length does not explain this case's "
+                           "missing splash (K +7.1 % from Cossali's K_c = 2313)"))
+      << md;
+  // Up to t* = 3 both runs have the same crown: the difference column reads 0.
+  EXPECT_TRUE(contains(md, "| 0.000 (t* ≤ 3) |")) << md;
+  // The study's cases are not the level's: the crown-height target still sees only t*_end = 3.
+  std::string note;
+  resultOf(targets(d / "docs"), "H_c,max and t*_Hmax rise with U (water", "16", &note);
+  const auto t = targets(d / "docs");
+  const auto row = std::find_if(t.begin(), t.end(), [](const auto& r) {
+    return r.size() >= 6 && r[0].rfind("H_c,max and t*_Hmax rise with U (water", 0) == 0 && r[2] == "16";
+  });
+  ASSERT_NE(row, t.end());
+  EXPECT_EQ((*row)[3], "2 crown case(s)");
+}
+
 /// A markdown table row's cells (without the outer pipes), trimmed.
 std::vector<std::string> cells(const std::string& line) {
   std::vector<std::string> out;
