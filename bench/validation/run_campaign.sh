@@ -27,11 +27,18 @@
 #                          which resolution(s) to run, all = 16, 24, 32, 40, 48 in that order
 #                          (what each target needs: bench/validation/campaign/README.md) [SPH_CAMPAIGN_LEVEL]
 #   --threads N            OpenMP threads per case (sph-batch --threads) [SPH_CAMPAIGN_THREADS]
+#   --ranks N              run N cases at once as MPI ranks: MPIEXEC -np N MPIEXEC_FLAGS sph-batch
+#                          (sph-batch built with MPI; ranks take cases one at a time and write the
+#                          same tables as one rank) [SPH_CAMPAIGN_RANKS, default 1; SPH_MPIEXEC, default
+#                          mpirun; SPH_MPIEXEC_FLAGS, e.g. "--oversubscribe" or a hostfile]. On two
+#                          cores, 2 ranks x 1 thread beat 1 rank x 2 threads (a D/dx = 24 wet
+#                          case runs 1.78x faster on 2 threads, docs/performance.md)
 #   --build DIR            build folder holding apps/sph-batch [SPH_BUILD_DIR, default build/release]
 #   --results DIR          result tables [SPH_CAMPAIGN_RESULTS, default bench/validation/campaign/results]
 #   --docs DIR             report output [SPH_CAMPAIGN_DOCS, default docs]
 #   --models DIR           the fitted model's folder [SPH_CAMPAIGN_MODELS, default data/models]
-#   --stop-after N         at most N cases per batch in this call (sph-batch --stop-after)
+#   --stop-after N         at most N cases per batch in this call (sph-batch --stop-after; per rank
+#                          with --ranks)
 #   --no-report            run the batches only
 #   --report-only          regenerate the report only
 # Exit status: 0 done (failed cases are rows of the tables), 1 usage, 3 another copy holds the
@@ -42,6 +49,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 level="${SPH_CAMPAIGN_LEVEL:-16}"
 threads="${SPH_CAMPAIGN_THREADS:-}"
+ranks="${SPH_CAMPAIGN_RANKS:-1}"
+mpiexec="${SPH_MPIEXEC:-mpirun}"
 build="${SPH_BUILD_DIR:-$root/build/release}"
 results="${SPH_CAMPAIGN_RESULTS:-$here/campaign/results}"
 docs="${SPH_CAMPAIGN_DOCS:-$root/docs}"
@@ -57,6 +66,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --level) level="${2:?--level needs a value}"; shift 2 ;;
     --threads) threads="${2:?--threads needs a value}"; shift 2 ;;
+    --ranks) ranks="${2:?--ranks needs a value}"; shift 2 ;;
     --build) build="${2:?--build needs a value}"; shift 2 ;;
     --results) results="${2:?--results needs a value}"; shift 2 ;;
     --docs) docs="${2:?--docs needs a value}"; shift 2 ;;
@@ -68,6 +78,11 @@ while [ $# -gt 0 ]; do
     *) echo "run_campaign: unknown argument $1" >&2; usage >&2; exit 1 ;;
   esac
 done
+
+if ! [[ "$ranks" =~ ^[1-9][0-9]*$ ]]; then
+  echo "run_campaign: --ranks must be a whole number >= 1, got $ranks" >&2
+  exit 1
+fi
 
 case "$level" in
   16|24|32|40|48) levels=("$level") ;;
@@ -93,8 +108,13 @@ if [ "$run_batches" = 1 ]; then
     args=("$here/campaign/campaign_res$L.json" -o "$results/res$L")
     [ -n "$threads" ] && args+=(--threads "$threads")
     [ -n "$stop_after" ] && args+=(--stop-after "$stop_after")
-    echo "run_campaign: D/dx = $L: $exe ${args[*]}  ($(date -u +%FT%TZ))"
-    "$exe" "${args[@]}"
+    launch=()
+    if [ "$ranks" -gt 1 ]; then
+      # shellcheck disable=SC2206  # the flags are words on purpose
+      launch=("$mpiexec" -np "$ranks" ${SPH_MPIEXEC_FLAGS:-})
+    fi
+    echo "run_campaign: D/dx = $L: ${launch[*]} $exe ${args[*]}  ($(date -u +%FT%TZ))"
+    "${launch[@]}" "$exe" "${args[@]}"
   done
 fi
 
