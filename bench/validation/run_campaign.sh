@@ -30,9 +30,10 @@
 #   --ranks N              run N cases at once as MPI ranks: MPIEXEC -np N MPIEXEC_FLAGS sph-batch
 #                          (sph-batch built with MPI; ranks take cases one at a time and write the
 #                          same tables as one rank) [SPH_CAMPAIGN_RANKS, default 1; SPH_MPIEXEC, default
-#                          mpirun; SPH_MPIEXEC_FLAGS, e.g. "--oversubscribe" or a hostfile]. On two
-#                          cores, 2 ranks x 1 thread beat 1 rank x 2 threads (a D/dx = 24 wet
-#                          case runs 1.78x faster on 2 threads, docs/performance.md)
+#                          mpirun; SPH_MPIEXEC_FLAGS, e.g. "--oversubscribe" or a hostfile]. Two
+#                          ranks x 1 thread should finish a level sooner than 1 rank x 2 threads
+#                          on two cores, since a D/dx = 24 wet case runs only 1.78x faster on 2
+#                          threads than on 1 (docs/performance.md; not timed as a whole level)
 #   --build DIR            build folder holding apps/sph-batch [SPH_BUILD_DIR, default build/release]
 #   --results DIR          result tables [SPH_CAMPAIGN_RESULTS, default bench/validation/campaign/results]
 #   --docs DIR             report output [SPH_CAMPAIGN_DOCS, default docs]
