@@ -922,7 +922,7 @@ class Report:
         md = self.md
         pairs = [(c, self.partner(c)) for _, rows in self.studies for c in rows if c.ok and c.wet]
         pairs = [(c, o) for c, o in pairs if o is not None]
-        md += ["### Run length: the same case run past t*_end = 3", ""]
+        md += ["### Run length: a level case run past its t*_end", ""]
         if not pairs:
             md += ["No run-length study has run (bench/validation/campaign/runlength_res24.json; "
                    "`build/release/apps/sph-batch bench/validation/campaign/runlength_res24.json -o "

@@ -17,13 +17,6 @@ target_compile_definitions(sph_batch_test PRIVATE
 # The 2-rank test exists only when sph-batch is built with MPI.
 if(SPH_ENABLE_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(sph_batch_test PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  # OpenMPI's MPI_Init leaks a few kB in components it unloads at MPI_Finalize (frames
-  # "<unknown module>", so no suppression file can name them): under the sanitizers the
-  # program runs without LeakSanitizer. The library code it runs is leak-checked in-process
-  # by impact_case_test and impact_physics_test.
-  if(SPH_ENABLE_SANITIZERS)
-    target_compile_definitions(sph_batch_test PRIVATE SPH_BATCH_NO_LEAK_CHECK)
-  endif()
 endif()
 add_dependencies(sph_batch_test sph-batch)
 
@@ -33,6 +26,19 @@ add_dependencies(sph_batch_test sph-batch)
 find_program(SPH_PYTHON3 NAMES python3 HINTS /usr/bin
   DOC "Python 3 with numpy and matplotlib for the report scripts in bench/validation")
 sph_add_test(campaign_report_test LABELS integration SOURCES campaign_report_test.cpp LIBS sph::io)
+
+# sph-batch under the sanitizers: Open MPI's MPI_Init and MPI_Finalize leak a few kB in
+# components it dlclose()s, whose frames the default (frame-pointer) unwinder cannot follow.
+# With the full unwinder every such stack passes through an Open MPI library, so
+# cmake/lsan_mpi.supp suppresses exactly those and LeakSanitizer stays on for the rest of the
+# program. The tests that start sph-batch put this in front of its command line.
+if(SPH_ENABLE_SANITIZERS)
+  set(sph_sanitizer_env "ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan_mpi.supp:print_suppressions=0 ")
+else()
+  set(sph_sanitizer_env "")
+endif()
+target_compile_definitions(sph_batch_test PRIVATE SPH_SANITIZER_ENV="${sph_sanitizer_env}")
+target_compile_definitions(campaign_report_test PRIVATE SPH_SANITIZER_ENV="${sph_sanitizer_env}")
 target_compile_definitions(campaign_report_test PRIVATE
   SPH_BATCH_EXE="$<TARGET_FILE:sph-batch>"
   SPH_PYTHON3="${SPH_PYTHON3}"

@@ -169,7 +169,8 @@ TEST(CampaignReport, ATinyCoarseSliceRunsThroughSphBatchAndTheReport) {
              "end_time_star": 0.4, "output_interval_star": 0.05},
     "cases": [{"name": "dry_U2", "speed": 2.0},
               {"name": "wet_U2", "speed": 2.0, "film_thickness": 4.0e-4, "end_time_star": 0.3}]})";
-  std::string batch = "\"";
+  std::string batch = SPH_SANITIZER_ENV;  // sanitizer build: Open MPI's leaks suppressed
+  batch += "\"";
   batch += SPH_BATCH_EXE;
   batch += "\" \"" + (d / "slice.json").string() + "\" -o \"" + (d / "res10").string() + "\" --threads 1";
   ASSERT_EQ(run(batch, d / "batch.txt"), 0) << slurp(d / "batch.txt");

@@ -28,11 +28,7 @@ fs::path workDir(const std::string& name) {
 
 /// Runs a command line, output into `log`; returns the exit status.
 int run(const std::string& args, const fs::path& log, const std::string& prefix = "") {
-#ifdef SPH_BATCH_NO_LEAK_CHECK
-  const std::string env = "ASAN_OPTIONS=detect_leaks=0 ";
-#else
-  const std::string env;
-#endif
+  const std::string env = SPH_SANITIZER_ENV;  // sanitizer build: Open MPI's leaks suppressed
   const std::string cmd = env + prefix + "\"" + SPH_BATCH_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
