@@ -802,8 +802,7 @@ class Report:
         md += ["", "![splash onset](img/campaign_splash_onset.png)", ""]
         self.plot_splash_onset()
 
-    @staticmethod
-    def no_splash_causes(L, liquid, hfd, ran, kc):
+    def no_splash_causes(self, L, liquid, hfd, ran, kc):
         """One bullet: the facts of a late onset (no splash, or splash only far above K_c) that
         point at its cause (run length, resolution, the liquid left on the wall), computed
         from the cases."""
@@ -816,6 +815,16 @@ class Report:
             parts.append(f"run length: the crown was still rising at the last frame (t*_end = {ends}) in "
                          f"{len(rising)} of {len(crowns)} crown cases, so a rim break-up after t*_end is outside "
                          f"the run")
+        # The run-length study (§7) repeats level cases with a longer run: a case that did not
+        # splash here but splashes there confirms the run length as a cause.
+        for c, o in ((c, self.partner(c)) for _, rows in self.studies for c in rows if c.ok and c.wet):
+            if o is None or o not in ran or self.group_key(o) != (liquid, hfd):
+                continue
+            if c["t_star_end"] > o["t_star_end"] and o["regime"] != "splash" and c["regime"] == "splash":
+                parts.append(f"confirmed by the run-length study: K = {c['K']:.0f}, a {o['regime']} at t*_end = "
+                             f"{o['t_star_end']:g}, splashes when run to t*_end = {c['t_star_end']:g} (first droplet "
+                             f"at t* = {self.first_splash_time(c):.2f}): the t*_end = {o['t_star_end']:g} runs put the "
+                             f"onset too high from this K on")
         # A secondary droplet of diameter 0.1 D0 spans 0.1 L particle spacings at D/Δx = L.
         parts.append(f"resolution: at D/Δx = {L} a droplet of 0.1 D0 is {0.1 * L:.1f} Δx across "
                      f"(about {math.pi / 6 * (0.1 * L) ** 3:.0f} particles); the finer levels test this")

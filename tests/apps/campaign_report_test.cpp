@@ -341,6 +341,10 @@ TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheS
   EXPECT_TRUE(contains(md, "no secondary droplet detaches up to t* = 6: run length does not explain this case's "
                            "missing splash (K +7.1 % from Cossali's K_c = 2313)"))
       << md;
+  // The level's onset miss names the study's late splash among its causes.
+  EXPECT_TRUE(contains(md, "confirmed by the run-length study: K = 3233, a crown at t*_end = 3, splashes when run to "
+                           "t*_end = 6 (first droplet at t* = 4.20)"))
+      << md;
   // Up to t* = 3 both runs have the same crown: the difference column reads 0.
   EXPECT_TRUE(contains(md, "| 0.000 (t* ≤ 3) |")) << md;
   // The study's cases are not the level's: the crown-height target still sees only t*_end = 3.
