@@ -33,7 +33,9 @@
 #                          mpirun; SPH_MPIEXEC_FLAGS, e.g. "--oversubscribe" or a hostfile]. Two
 #                          ranks x 1 thread should finish a level sooner than 1 rank x 2 threads
 #                          on two cores, since a D/dx = 24 wet case runs only 1.78x faster on 2
-#                          threads than on 1 (docs/performance.md; not timed as a whole level)
+#                          threads than on 1 (docs/performance.md; not timed as a whole level).
+#                          As root, Open MPI also wants OMPI_ALLOW_RUN_AS_ROOT=1 and
+#                          OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 in the environment
 #   --build DIR            build folder holding apps/sph-batch [SPH_BUILD_DIR, default build/release]
 #   --results DIR          result tables [SPH_CAMPAIGN_RESULTS, default bench/validation/campaign/results]
 #   --docs DIR             report output [SPH_CAMPAIGN_DOCS, default docs]
