@@ -991,14 +991,8 @@ class Report:
                     continue
                 a1.plot(t, x.series["H_c"] / x["D0"], ls, label=lab)
                 a2.plot(t, x.series["N_s_counted"], ls, label=lab)
-        a1.set_ylabel("H_c / D0")
-        a2.set_ylabel("secondary droplets counted")
-        for a in (a1, a2):
-            a.set_xlabel("t*")
-            a.grid(alpha=0.3)
-        legend(a1, fontsize=6)
-        fig.tight_layout()
-        self.save(fig, "campaign_run_length.png")
+        self.save_two_panels(fig, (a1, a2), "t*", ("H_c / D0", "secondary droplets counted"),
+                             "campaign_run_length.png")
 
     def after_crown_window(self, L, c):
         """H_c,max came after the crown-base series jumped (section 5's fit window ended)."""
@@ -1051,6 +1045,16 @@ class Report:
         (self.out / "img").mkdir(parents=True, exist_ok=True)
         fig.savefig(self.out / "img" / name, dpi=110)
         plt.close(fig)
+
+    def save_two_panels(self, fig, axes, xlabel, ylabels, name):
+        """Labels, grid and the legend (left panel) of a two-panel figure, then save()."""
+        for a, ylabel in zip(axes, ylabels):
+            a.set_xlabel(xlabel)
+            a.set_ylabel(ylabel)
+            a.grid(alpha=0.3)
+        legend(axes[0], fontsize=6)
+        fig.tight_layout()
+        self.save(fig, name)
 
     @staticmethod
     def empty(ax, text="no data yet"):
@@ -1235,14 +1239,7 @@ class Report:
         if not any_:
             self.empty(a1)
             self.empty(a2)
-        a1.set_ylabel("H_c,max / D0")
-        a2.set_ylabel("t*_Hmax")
-        for a in (a1, a2):
-            a.set_xlabel("U [m/s]")
-            a.grid(alpha=0.3)
-        legend(a1, fontsize=6)
-        fig.tight_layout()
-        self.save(fig, "campaign_crown_height.png")
+        self.save_two_panels(fig, (a1, a2), "U [m/s]", ("H_c,max / D0", "t*_Hmax"), "campaign_crown_height.png")
 
     def plot_secondary(self):
         fig, ax = plt.subplots(figsize=(5.5, 4))
