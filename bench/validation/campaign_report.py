@@ -984,13 +984,15 @@ class Report:
     def plot_run_length(self, pairs):
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
         for c, o in pairs:
-            for x, ls in sorted(((o, "--"), (c, "-")), key=lambda y: y[0]["t_star_end"]):
+            # The shorter run dashed, wide and on top: where the runs agree it would hide under the longer one.
+            for x, style in zip(sorted((o, c), key=lambda y: y["t_star_end"]),
+                                (dict(ls="--", lw=2.5, zorder=3), dict(ls="-", lw=1.2, zorder=2))):
                 lab = f"{x.name}, D/Δx={x.level}, t*_end={x['t_star_end']:g}"
                 t = x.series.get("t_star")
                 if t is None:
                     continue
-                a1.plot(t, x.series["H_c"] / x["D0"], ls, label=lab)
-                a2.plot(t, x.series["N_s_counted"], ls, label=lab)
+                a1.plot(t, x.series["H_c"] / x["D0"], label=lab, **style)
+                a2.plot(t, x.series["N_s_counted"], label=lab, **style)
         self.save_two_panels(fig, (a1, a2), "t*", ("H_c / D0", "secondary droplets counted"),
                              "campaign_run_length.png")
 
