@@ -973,13 +973,44 @@ class Report:
                                 f"the first secondary droplet is counted at t* = {ts:.2f}, inside the shorter run"
                                 if math.isfinite(ts) else
                                 f"no secondary droplet detaches up to t* = {long_['t_star_end']:g}"
-                                + (f": run length does not explain this case's missing splash (K {pct(long_['K'] / long_['K_cossali'] - 1)} "
-                                   f"from Cossali's K_c = {long_['K_cossali']:.0f})"
-                                   if long_["K"] > long_["K_cossali"] else
-                                   f" (K below Cossali's K_c = {long_['K_cossali']:.0f}: none expected)"))
+                                + (f" (K below Cossali's K_c = {long_['K_cossali']:.0f}: none expected)"
+                                   if long_["K"] <= long_["K_cossali"] else
+                                   f", but the crown is still rising there, so a later break-up is not ruled out (K "
+                                   f"{pct(long_['K'] / long_['K_cossali'] - 1)} from Cossali's K_c = "
+                                   f"{long_['K_cossali']:.0f})" if not peaked else
+                                   f": run length does not explain this case's missing splash (K "
+                                   f"{pct(long_['K'] / long_['K_cossali'] - 1)} from Cossali's K_c = "
+                                   f"{long_['K_cossali']:.0f})"))
                       + ".")
+        md += self.study_onsets(pairs)
         md += ["", "![run length](img/campaign_run_length.png)", ""]
         self.plot_run_length(pairs)
+
+    def study_onsets(self, pairs):
+        """The splash onset the longer runs bracket, per level, liquid, film and run length (as §6
+        brackets it: the highest K without splash below the lowest K from which all splash)."""
+        groups = {}
+        for c, o in pairs:  # grouped as the level case is (a study case may set its film in the base)
+            groups.setdefault((c.level, *self.group_key(o), c["t_star_end"]), []).append(c)
+        lines = []
+        for (L, liquid, hfd, t_end), cs in sorted(groups.items()):
+            cs = sorted(cs, key=lambda c: c["K"])
+            splash = [c["regime"] == "splash" for c in cs]
+            first = next((i for i in range(len(cs)) if all(splash[i:])), None)
+            kc = float(np.median([c["K_cossali"] for c in cs]))
+            head = f"- Onset in the runs to t*_end = {t_end:g} ({liquid}, h_f/D = {hfd:g}, D/Δx = {L}): "
+            if first is None:
+                lines.append(head + f"no splash up to K = {cs[-1]['K']:.0f}.")
+            elif first == 0:
+                lines.append(head + f"every case splashes, from K = {cs[0]['K']:.0f}.")
+            else:
+                lo, hi = cs[first - 1]["K"], cs[first]["K"]
+                onset = math.sqrt(lo * hi)
+                res, _, note = within_rel(onset, kc, COSSALI_TOL)
+                lines.append(head + f"between K = {lo:.0f} and {hi:.0f}, onset {onset:.0f} = {pct(onset / kc - 1)} of "
+                             f"Cossali's K_c = {kc:.0f} ({res} against ±{100 * COSSALI_TOL:.0f} %"
+                             f"{'; ' + note if note else ''}; not a level result, shown beside §6).")
+        return lines
 
     def plot_run_length(self, pairs):
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))

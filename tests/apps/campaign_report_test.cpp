@@ -341,6 +341,10 @@ TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheS
   EXPECT_TRUE(contains(md, "no secondary droplet detaches up to t* = 6: run length does not explain this case's "
                            "missing splash (K +7.1 % from Cossali's K_c = 2313)"))
       << md;
+  // The longer runs bracket an onset of their own, computed as §6 brackets one.
+  EXPECT_TRUE(contains(md, "- Onset in the runs to t*_end = 6 (water, h_f/D = 0.1, D/Δx = 16): between K = 2478 and "
+                           "3233, onset 2831"))
+      << md;
   // The level's onset miss names the study's late splash among its causes.
   EXPECT_TRUE(contains(md, "confirmed by the run-length study: K = 3233, a crown at t*_end = 3, splashes when run to "
                            "t*_end = 6 (first droplet at t* = 4.20)"))
