@@ -3,8 +3,8 @@ docs/validation_campaign.md that campaign_report.py adds after the SPH targets.
 
 What it does, all from the tables and through libimpactmodel's own programs:
 
-  1. picks the level to fit (the finest D/dx with at least MIN_FIT_ROWS usable rows, else the
-     one with most), copies that level's table byte for byte next to the model (so the model's
+  1. picks the level to fit (the finest D/dx with at least MIN_FIT_ROWS usable rows, wet ones
+     among them once any level has wet rows, else the one with most), copies that level's table byte for byte next to the model (so the model's
      provenance sha256 names a file that stays in the repository while the campaign goes on),
   2. holds out ceil(n/5) of the n usable cases by a fixed rule (hold_out() below),
   3. runs `impact-fit TABLE -o MODELS/dropwall_fit_campaign_resL.json --hold-out ... --report
@@ -121,9 +121,14 @@ def hold_out(cases):
 
 def choose_level(report):
     """(level, usable cases): the finest level with >= MIN_FIT_ROWS usable rows, else the level
-    with the most usable rows (the finer on a tie); (None, []) when no level has any."""
+    with the most usable rows (the finer on a tie); (None, []) when no level has any. Once any
+    level has wet rows, a level without them is passed over: a fit on dry rows alone cannot fit
+    the wet threshold (it keeps Cossali's), so a finer level whose wet cases have not run yet
+    does not replace a coarser fit of both walls."""
     counts = {L: [c for c in report.by_level[L] if usable(c)] for L in report.levels}
-    rich = [L for L, cs in counts.items() if len(cs) >= MIN_FIT_ROWS]
+    any_wet = any(c.wet for cs in counts.values() for c in cs)
+    rich = [L for L, cs in counts.items()
+            if len(cs) >= MIN_FIT_ROWS and (not any_wet or any(c.wet for c in cs))]
     if rich:
         L = max(rich)
     else:
@@ -265,7 +270,7 @@ class ModelSection:
         side_link = os.path.relpath(self.side, self.r.out)
         md = [f"`impact-fit` on the D/Δx = {L} table ({tab['rows']} rows with status ok, "
               f"{tab.get('rows_skipped_status', 0)} not run or failed; the level is the finest with at least "
-              f"{MIN_FIT_ROWS} usable rows, else the one with most): **{n} usable cases, {n - len(held)} fitted, "
+              f"{MIN_FIT_ROWS} usable rows, wet ones among them once any level has wet rows, else the one with most): **{n} usable cases, {n - len(held)} fitted, "
               f"{len(held)} held out** ({100 * len(held) / n:.0f} %). Model file "
               f"[{shown_model(self.model_path)}]({model_link}); its fit report, the points, the parity plots and "
               f"the table it was fitted on (a byte copy, sha256 {tab['sha256'][:12]}…) are in "
