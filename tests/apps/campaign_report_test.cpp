@@ -425,9 +425,20 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
   pending["status"] = "pending";
   cases.push_back(pending);
   writeTable(d / "res16", cases);
+  // A finer level whose wet cases have not run: 10 dry rows only. A fit on it could not fit the
+  // wet threshold, so the model must still be fitted on D/dx = 16, which has both walls.
+  json finer = json::array();
+  for (const auto& c : cases) {
+    if (c["status"] == "ok" && c["h_f"].get<double>() == 0.0) finer.push_back(c);
+  }
+  for (double u : {1.5, 2.5}) finer.push_back(dry("dry_U" + std::to_string(u), u, 1.0, "splash"));
+  for (auto& c : finer) c["resolution"] = 24;
+  ASSERT_EQ(finer.size(), 10u);
+  writeTable(d / "res24", finer);
   ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   ASSERT_TRUE(contains(md, "## 9. The impact model fitted on the campaign")) << md;
+  EXPECT_FALSE(fs::exists(d / "docs" / "models" / "dropwall_fit_campaign_res24.json"));
 
   // The model file, with its side folder, where --models pointed.
   const fs::path model = d / "docs" / "models" / "dropwall_fit_campaign_res16.json";
