@@ -4,8 +4,9 @@ docs/validation_campaign.md that campaign_report.py adds after the SPH targets.
 What it does, all from the tables and through libimpactmodel's own programs:
 
   1. picks the level to fit (the finest D/dx with at least MIN_FIT_ROWS usable rows, wet ones
-     among them once any level has wet rows, else the one with most), copies that level's table byte for byte next to the model (so the model's
-     provenance sha256 names a file that stays in the repository while the campaign goes on),
+     among them once any level has wet rows, else the one with most), copies that level's
+     table byte for byte next to the model (so the model's provenance sha256 names a file
+     that stays in the repository while the campaign goes on),
   2. holds out ceil(n/5) of the n usable cases by a fixed rule (hold_out() below),
   3. runs `impact-fit TABLE -o MODELS/dropwall_fit_campaign_resL.json --hold-out ... --report
      --points` and libimpactmodel/scripts/plot_fit.py on the points,
@@ -270,7 +271,8 @@ class ModelSection:
         side_link = os.path.relpath(self.side, self.r.out)
         md = [f"`impact-fit` on the D/Δx = {L} table ({tab['rows']} rows with status ok, "
               f"{tab.get('rows_skipped_status', 0)} not run or failed; the level is the finest with at least "
-              f"{MIN_FIT_ROWS} usable rows, wet ones among them once any level has wet rows, else the one with most): **{n} usable cases, {n - len(held)} fitted, "
+              f"{MIN_FIT_ROWS} usable rows, wet ones among them once any level has wet rows, else the one "
+              f"with most): **{n} usable cases, {n - len(held)} fitted, "
               f"{len(held)} held out** ({100 * len(held) / n:.0f} %). Model file "
               f"[{shown_model(self.model_path)}]({model_link}); its fit report, the points, the parity plots and "
               f"the table it was fitted on (a byte copy, sha256 {tab['sha256'][:12]}…) are in "
