@@ -1329,6 +1329,28 @@ class Report:
         order = {str(L): i for i, L in enumerate(self.levels)}
         return sorted(self.targets, key=lambda r: (first[family(r[0])], order.get(str(r[2]), 99), r[0]))
 
+    def glance_table(self):
+        """One row per target, one column per level: the result only (the targets table below has
+        the numbers). A user sees at once which targets pass where, and which levels have not run."""
+        rows = {}
+        for target, tol, L, v in self.ordered_targets():
+            if target.startswith("case accepted by the solver"):
+                continue  # refusals are per case, listed in the targets table
+            rows.setdefault((target, tol), {})[str(L)] = v.result.split(" (")[0]
+        cols = [str(L) for L in self.levels]
+        cols += sorted({L for cells in rows.values() for L in cells if L not in cols})  # pairs such as 40/48
+        md = ["## At a glance", "",
+              "Each target's result per resolution D/Δx (\"–\": the target has no row at that level). Numbers, "
+              "tolerances and notes: the targets table below.", "",
+              "| target | tolerance | " + " | ".join(f"D/Δx = {c}" for c in cols) + " |",
+              "| --- | --- | " + " | ".join("---" for _ in cols) + " |"]
+        for (target, tol), cells in rows.items():
+            md.append(f"| {target} | {tol} | " + " | ".join(
+                ("**pass**" if cells[c] == PASS else cells[c]) if c in cells else "–" for c in cols) + " |")
+        passes = sum(v.result == PASS for *_, v in self.targets)
+        md += ["", f"{passes} of {len(self.targets)} target rows pass.", ""]
+        return md
+
     def summary_table(self):
         md = ["## Targets", "",
               "Every result below is computed by this script from the tables (a level or case that has not run "
@@ -1385,10 +1407,12 @@ class Report:
                 "stopped):", "",
                 "```sh",
                 "cmake --build build/release --target sph-batch impact-fit impact-eval",
-                "nice -n 19 bench/validation/run_campaign.sh --level all --threads 1   # or --level 16 first",
+                "bench/validation/run_campaign.sh --level all --threads 1 --ranks 2   # or --level 16 first; "
+                "--stop-after N runs a level in pieces",
                 "bench/validation/run_campaign.sh --report-only   # the page, its plots and the fitted model only",
                 "# which runs:",
-                "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32} -o docs/ \\",
+                "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32,40,48} \\",
+                "    -o docs/ --levels 16,24,32,40,48 --studies bench/validation/campaign/results/runlength_res24 \\",
                 "    --impact-bin build/release/libimpactmodel --models data/models",
                 "```", "",
                 f"Tables read: {', '.join(shown(f) + ('' if p else ' (missing)') for f, p, _ in self.folders)}. "
@@ -1405,7 +1429,7 @@ class Report:
                 "tuned per case; a film is whole particle layers, so δ differs a little from the nominal 0.1/0.2 and "
                 "between resolutions (each comparison uses the run's δ); Pasandideh-Fard's advancing angle is taken "
                 "as the static angle the wetting calibration sets.", ""]
-        page = head + self.status_table() + self.summary_table() + self.md
+        page = head + self.status_table() + self.glance_table() + self.summary_table() + self.md
         self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "validation_campaign.md").write_text("\n".join(page) + "\n")
         (self.out / "data").mkdir(parents=True, exist_ok=True)

@@ -262,11 +262,32 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
   EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16"), "pass");
   EXPECT_EQ(resultOf(t, "secondary droplets grow with K above K_c (water", "16", &note), "pass") << note;
   // Nothing that did not run reads as a pass anywhere.
+  int passes = 0, rows = 0;
   for (const auto& r : t) {
     if (r.size() >= 6 && r[2] != "16" && r[2] != "resolution") {
       EXPECT_NE(r[4], "pass") << r[0] << " at " << r[2];
     }
+    if (r.size() >= 6 && r[0] != "target") {
+      ++rows;
+      passes += r[4] == "pass";
+    }
   }
+
+  // "At a glance": each target's result per level, the same verdicts as the targets table,
+  // a level without a table reading "not run"; the refused case is not a target of its own there.
+  EXPECT_TRUE(contains(caseLine(md, "## At a glance", "β_max vs Laan (water, θ = 90°, We 25–450)"),
+                       "| ±10 % | FAIL | not run | not run |"))
+      << caseLine(md, "## At a glance", "β_max vs Laan (water, θ = 90°, We 25–450)");
+  EXPECT_TRUE(contains(caseLine(md, "## At a glance", "crown radius exponent vs Yarin–Weiss ½"),
+                       "| ±0.05 | **pass** | not run | not run |"))
+      << caseLine(md, "## At a glance", "crown radius exponent vs Yarin–Weiss ½");
+  const auto glanceAt = md.find("## At a glance"), targetsAt = md.find("## Targets");
+  ASSERT_TRUE(glanceAt != std::string::npos && targetsAt != std::string::npos && glanceAt < targetsAt) << md;
+  const std::string glance = md.substr(glanceAt, targetsAt - glanceAt);
+  EXPECT_FALSE(contains(glance, "case accepted by the solver")) << glance;
+  EXPECT_GT(passes, 0);
+  EXPECT_TRUE(contains(glance, std::to_string(passes) + " of " + std::to_string(rows) + " target rows pass."))
+      << glance << " (the targets table has " << passes << " passes in " << rows << " rows)";
 }
 
 TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
