@@ -10,7 +10,9 @@
 // the cases whose record says "ok" (resume) and reruns the others, and those whose record
 // has another outcome format version (other definitions). A case that fails (bad
 // input found when it is built, divergence) is recorded with its status and message and the
-// batch goes on. docs/batch.md describes the batch file and the outputs.
+// batch goes on. A case in progress is saved every --checkpoint-every seconds of wall time
+// (at an outcome frame, <dir>/partial/<hash>.h5), so a killed batch resumes it from there,
+// bit for bit as the uninterrupted run. docs/batch.md describes the batch file and the outputs.
 // Exit codes: 0 the batch ran (failed cases are in the tables), 1 usage, 2 bad batch file,
 // 4 a file could not be read or written.
 #include <algorithm>
@@ -32,6 +34,7 @@
 
 #include "../sph-run/progress.hpp"
 #include "../sph-run/threads.hpp"
+#include "case_checkpoint.hpp"
 #include "records.hpp"
 #include "sph/core/error.hpp"
 #include "sph/core/version.hpp"
@@ -53,6 +56,8 @@ struct Options {
   bool snapshots = false;
   int threads = 0;
   long stopAfter = -1;  // test hook: stop after running this many cases (simulates a kill)
+  double checkpointSeconds = 600;      // wall time between saves of a case in progress; 0: never
+  long abortAfterCheckpoints = -1;     // test hook: exit at once after this many saves (a kill mid-case)
 };
 
 void usage(std::FILE* to) {
@@ -63,7 +68,11 @@ void usage(std::FILE* to) {
                "  --snapshots        write particle snapshots of every case (DIR/snapshots/<case>/)\n"
                "  --threads N        OpenMP threads per case (default: OMP_NUM_THREADS, else one per\n"
                "                     20000 particles of the case, at most all cores)\n"
+               "  --checkpoint-every S  save a case in progress every S seconds of wall time (default\n"
+               "                     600; 0: never), at an outcome frame, in DIR/partial/: a killed\n"
+               "                     batch resumes the case there, bit for bit as an uninterrupted run\n"
                "  --stop-after N     stop after running N cases (a test hook: simulates a killed batch)\n"
+               "  --abort-after-checkpoints N  exit after N saves (a test hook: a kill mid-case)\n"
                "  --version          print the version and exit\n"
                "Under MPI (mpirun -np N sph-batch ...) the ranks take cases one at a time.\n");
 }
@@ -96,6 +105,19 @@ std::optional<Options> parseArgs(int argc, char** argv) {
       o.threads = std::stoi(value());
     } else if (a == "--stop-after") {
       o.stopAfter = std::stol(value());
+    } else if (a == "--checkpoint-every") {
+      const std::string v = value();
+      std::size_t used = 0;
+      try {
+        o.checkpointSeconds = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || !(o.checkpointSeconds >= 0) || !std::isfinite(o.checkpointSeconds)) {
+        throw std::invalid_argument("--checkpoint-every: seconds must be finite and >= 0 (0: never), got " + v);
+      }
+    } else if (a == "--abort-after-checkpoints") {
+      o.abortAfterCheckpoints = std::stol(value());
     } else if (!a.empty() && a[0] == '-') {
       throw std::invalid_argument("unknown option " + a);
     } else if (o.batchFile.empty()) {
@@ -230,15 +252,28 @@ int autoThreads(std::size_t particles, int maxThreads) {
 }
 
 json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, int rank, std::size_t position,
-             std::size_t total, bool chooseThreads, int maxThreads) {
+             std::size_t total, bool chooseThreads, int maxThreads, const Options& opt) {
   const auto start = std::chrono::steady_clock::now();
   std::optional<sph::ImpactCase> built;
   std::optional<sph::diagnostics::ImpactOutcomeAccumulator> outcome;
   long steps = 0;
   std::string status = "ok", message;
+  double wallBefore = 0;  // wall time of the pieces before a resume [s]
+  json resumedFrom = json::array();
+  const fs::path partial = sph::app::partialPath(dir, c);
   try {
     built.emplace(sph::buildImpactCase(c.spec));
-    outcome.emplace(built->geometry, built->settings);
+    const std::string config = sph::io::caseToJson(built->config).dump();
+    std::string why;
+    std::optional<sph::app::PartialCase> saved = sph::app::loadPartial(partial, config, why);
+    if (saved) {
+      outcome.emplace(sph::diagnostics::ImpactOutcomeAccumulator::restore(built->geometry, built->settings,
+                                                                          std::move(saved->outcome)));
+      wallBefore = saved->wallSeconds;
+      resumedFrom = saved->resumedFrom;
+    } else {
+      outcome.emplace(built->geometry, built->settings);
+    }
     const std::size_t particles = built->simulatedDropParticles + built->filmParticles + built->wallParticles;
     int threads = maxThreads;
     if (chooseThreads) threads = autoThreads(particles, maxThreads);
@@ -249,17 +284,40 @@ json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, i
                 position, total, rank, c.index, c.name.c_str(), particles, threads,
                 fmt(built->groups.we).c_str(), fmt(built->groups.re).c_str(), fmt(built->groups.k).c_str(),
                 fmt(built->groups.delta).c_str());
+    if (!why.empty()) std::printf("    case %zu: not resumed from %s: %s; starting afresh\n", c.index, partial.string().c_str(), why.c_str());
+    std::optional<sph::InitialState> resume;
+    if (saved) {
+      const auto& f = outcome->series().back();
+      std::printf("    case %zu: resumed from %s at t* = %.2f, step %ld (%s of wall time before)\n", c.index,
+                  partial.string().c_str(), f.timeStar, saved->state.step, sph::app::formatDuration(wallBefore).c_str());
+      resumedFrom.push_back({{"t_star", f.timeStar}, {"step", saved->state.step}, {"wall_time_s", wallBefore}});
+      resume = std::move(saved->state);
+    }
     std::fflush(stdout);
     std::optional<sph::io::SnapshotSeries> series;
     if (snapshots) {
-      series.emplace(dir / "snapshots" / c.name, sph::io::RunMetadata{sph::io::caseToJson(built->config).dump()},
-                     c.spec.dimension);
+      const sph::io::RunMetadata meta{config};
+      if (resume) series.emplace(sph::io::SnapshotSeries::resume(dir / "snapshots" / c.name, meta, c.spec.dimension, resume->time));
+      else series.emplace(dir / "snapshots" / c.name, meta, c.spec.dimension);
     }
-    sph::app::ProgressBar bar(0.0, built->config.run.endTime);
+    sph::app::ProgressBar bar(resume ? resume->time : 0.0, built->config.run.endTime);
     const double endStar = c.spec.endTimeStar;
     double nextReport = 0.25 * endStar;
+    while (resume && nextReport <= outcome->series().back().timeStar + 1e-9) nextReport += 0.25 * endStar;
+    auto lastSave = std::chrono::steady_clock::now();
+    long saves = 0;
     steps = sph::runImpact(*built, *outcome, [&](const sph::Simulation& sim, const sph::diagnostics::FrameOutcome& f) {
       steps = sim.stepCount();
+      if (opt.checkpointSeconds > 0 && f.timeStar < endStar - 1e-9 && seconds(lastSave) >= opt.checkpointSeconds) {
+        sph::app::writePartial(partial, sim, *outcome, wallBefore + seconds(start), config, resumedFrom);
+        lastSave = std::chrono::steady_clock::now();
+        if (opt.abortAfterCheckpoints >= 0 && ++saves >= opt.abortAfterCheckpoints) {
+          std::printf("    case %zu: saved at t* = %.2f; exiting (--abort-after-checkpoints %ld)\n", c.index,
+                      f.timeStar, opt.abortAfterCheckpoints);
+          std::fflush(stdout);
+          std::_Exit(75);  // as a kill: no record, no tables
+        }
+      }
       // With mirror planes the snapshot is the unfolded whole flow (its liquid; walls are left
       // out), what the outcomes were computed on.
       if (series) {
@@ -274,7 +332,7 @@ json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, i
         std::fflush(stdout);
         nextReport += 0.25 * endStar;
       }
-    });
+    }, std::move(resume));
     bar.clear();
   } catch (const sph::ConfigError& e) {
     status = "invalid";
@@ -290,9 +348,13 @@ json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, i
     status = "error";
     message = e.what();
   }
-  const double wall = seconds(start);
+  const double wall = wallBefore + seconds(start);
   json rec = sph::app::finishedRecord(c, built ? &*built : nullptr, outcome ? &*outcome : nullptr, status, message,
                                       wall, steps);
+  if (!resumedFrom.empty()) rec["resumed_from"] = resumedFrom;
+  // The case has ended (ok or failed): its saved state is no use any more.
+  std::error_code ec;
+  fs::remove(partial, ec);
   const json& row = rec["row"];
   if (status == "ok") {
     std::printf("    case %zu '%s' done: %s in %s, %ld steps: beta_max %s (Laan %s), H_c_max/D0 %s, N_s %s\n", c.index,
@@ -395,7 +457,7 @@ int run(const Options& opt, Scheduler& sched) {
     if (k < 0 || static_cast<std::size_t>(k) >= todo.size()) break;
     const sph::io::BatchCase& c = batch.cases[todo[static_cast<std::size_t>(k)]];
     json rec = runCase(c, dir, snapshots, sched.rank(), static_cast<std::size_t>(k) + 1, todo.size(), chooseThreads,
-                       threads);
+                       threads, opt);
     sph::app::storeRecord(dir, c, rec);
     ++ran;
     doneCost += cost[c.index];

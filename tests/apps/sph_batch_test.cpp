@@ -142,6 +142,78 @@ TEST(SphBatch, ResumeAfterAKilledBatchGivesTheUninterruptedTables) {
   EXPECT_EQ(table(d / "resumed" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
 }
 
+// A batch killed in the middle of a case: the case resumes from its last save (an outcome
+// frame) and ends bit for bit as the uninterrupted run: the row, the time series (β, the crown,
+// the droplets counted by the tracker) and the steps. The case splashes (droplets from t* = 0.9),
+// and the kills fall before and after the first detachment, so the tracker's state is
+// carried across a restart.
+TEST(SphBatch, ACaseKilledMidRunResumesFromItsSaveAndEndsAsTheUninterruptedRun) {
+  const fs::path d = workDir("mid_case");
+  const std::string batch = (kCases / "mid_case_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1 --checkpoint-every 0", d / "whole.txt"), 0)
+      << slurp(d / "whole.txt");
+  const std::string out = " -o " + (d / "pieces").string() + " --threads 1 --checkpoint-every 1e-9";
+  // Saved at every frame, killed after the 6th save (t* ≈ 0.4) and then after 7 more (t* ≈ 1.1).
+  EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 6", d / "first.txt"), 75) << slurp(d / "first.txt");
+  EXPECT_FALSE(fs::exists(d / "pieces" / "cases")) << "a killed case leaves no record";
+  ASSERT_EQ(fs::exists(d / "pieces" / "partial"), true);
+  EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 7", d / "second.txt"), 75) << slurp(d / "second.txt");
+  ASSERT_EQ(run(batch + out, d / "third.txt"), 0) << slurp(d / "third.txt");
+  EXPECT_NE(slurp(d / "second.txt").find("resumed from"), std::string::npos) << slurp(d / "second.txt");
+  EXPECT_NE(slurp(d / "third.txt").find("resumed from"), std::string::npos) << slurp(d / "third.txt");
+  const auto whole = table(d / "whole" / "outcomes.csv"), pieces = table(d / "pieces" / "outcomes.csv");
+  EXPECT_EQ(pieces, whole);
+  EXPECT_EQ(series(d / "pieces"), series(d / "whole"));
+  ASSERT_EQ(whole.size(), 2u);
+  EXPECT_EQ(cellOf(whole, 1, "regime"), "splash");
+  EXPECT_NE(cellOf(whole, 1, "N_s_counted"), "0");
+  // The record says where it was resumed (two pieces before the last); the save is gone.
+  const json rec = json::parse(slurp(d / "pieces" / "cases" / (cellOf(pieces, 1, "hash") + ".json")));
+  ASSERT_TRUE(rec.contains("resumed_from")) << rec.dump().substr(0, 400);
+  EXPECT_EQ(rec["resumed_from"].size(), 2u);
+  EXPECT_LT(rec["resumed_from"][0]["t_star"].get<double>(), 0.9);
+  EXPECT_GT(rec["resumed_from"][1]["t_star"].get<double>(), 0.9);
+  EXPECT_TRUE(fs::is_empty(d / "pieces" / "partial"));
+}
+
+// A save that does not belong to the case (other inputs, or a damaged file) is not used: the
+// case starts afresh, says why, and ends as the uninterrupted run.
+TEST(SphBatch, ASaveOfOtherInputsOrADamagedOneIsNotResumed) {
+  const fs::path d = workDir("foreign_save");
+  const std::string batch = (kCases / "mid_case_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1", d / "whole.txt"), 0) << slurp(d / "whole.txt");
+  const std::string hash = cellOf(table(d / "whole" / "outcomes.csv"), 1, "hash");
+  // A save of the small batch's first case, put where this case's save would be.
+  const std::string other = (kCases / "small_batch.json").string();
+  EXPECT_EQ(run(other + " -o " + (d / "other").string() + " --threads 1 --checkpoint-every 1e-9 --abort-after-checkpoints 2",
+                d / "other.txt"),
+            75);
+  ASSERT_TRUE(fs::exists(d / "other" / "partial"));
+  const fs::path foreign = fs::directory_iterator(d / "other" / "partial")->path();
+  fs::create_directories(d / "out" / "partial");
+  fs::copy_file(foreign, d / "out" / "partial" / (hash + ".h5"));
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1", d / "out.txt"), 0) << slurp(d / "out.txt");
+  EXPECT_NE(slurp(d / "out.txt").find("not resumed from"), std::string::npos) << slurp(d / "out.txt");
+  EXPECT_NE(slurp(d / "out.txt").find("written for other inputs"), std::string::npos) << slurp(d / "out.txt");
+  EXPECT_EQ(table(d / "out" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
+  // A damaged save: the same.
+  fs::remove_all(d / "out" / "cases");
+  std::ofstream(d / "out" / "partial" / (hash + ".h5")) << "not an HDF5 file";
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1", d / "damaged.txt"), 0) << slurp(d / "damaged.txt");
+  EXPECT_NE(slurp(d / "damaged.txt").find("cannot be read"), std::string::npos) << slurp(d / "damaged.txt");
+  EXPECT_EQ(table(d / "out" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
+}
+
+TEST(SphBatch, ABadCheckpointIntervalIsRefusedWithTheOption) {
+  const fs::path d = workDir("bad_interval");
+  EXPECT_EQ(run((kCases / "small_batch.json").string() + " --checkpoint-every -5", d / "log.txt"), 1);
+  EXPECT_NE(slurp(d / "log.txt").find("--checkpoint-every: seconds must be finite and >= 0 (0: never), got -5"),
+            std::string::npos)
+      << slurp(d / "log.txt");
+  EXPECT_EQ(run((kCases / "small_batch.json").string() + " --checkpoint-every 10min", d / "log2.txt"), 1);
+  EXPECT_NE(slurp(d / "log2.txt").find("got 10min"), std::string::npos) << slurp(d / "log2.txt");
+}
+
 // A record written under another outcome format version measured with other definitions:
 // the case runs again (one table never mixes definitions); the others are kept.
 TEST(SphBatch, ARecordOfAnotherOutcomeFormatIsRunAgain) {

@@ -74,6 +74,29 @@ ImpactOutcomeAccumulator::ImpactOutcomeAccumulator(const ImpactGeometry& geometr
   m_settings.validate();
 }
 
+ImpactOutcomeAccumulator::State ImpactOutcomeAccumulator::state() const {
+  return {m_series, m_tracker.state(), m_dropMass, m_touched, m_contactTime, m_reboundTime, m_reboundVelocity};
+}
+
+ImpactOutcomeAccumulator ImpactOutcomeAccumulator::restore(const ImpactGeometry& geometry,
+                                                           const OutcomeSettings& settings, State state) {
+  ImpactOutcomeAccumulator a(geometry, settings);
+  if (state.tracker.overlapFraction != a.m_settings.trackerOverlapFraction) {
+    std::ostringstream msg;
+    msg << "the saved tracker's overlap fraction " << state.tracker.overlapFraction << " differs from the case's "
+        << a.m_settings.trackerOverlapFraction;
+    throw ConfigError("/outcomes/tracker_overlap_fraction", msg.str());
+  }
+  a.m_series = std::move(state.series);
+  a.m_tracker = DropletTracker::fromState(std::move(state.tracker));
+  a.m_dropMass = state.dropMass;
+  a.m_touched = state.touched;
+  a.m_contactTime = state.contactTime;
+  a.m_reboundTime = state.reboundTime;
+  a.m_reboundVelocity = state.reboundVelocity;
+  return a;
+}
+
 const FrameOutcome& ImpactOutcomeAccumulator::addFrame(Real t, const SnapshotView& view) {
   if (!std::isfinite(t) || (!m_series.empty() && !(t > m_series.back().time))) {
     std::ostringstream msg;

@@ -87,6 +87,28 @@ DropletTracker::DropletTracker(Real overlapFraction) : m_overlapFraction(overlap
   }
 }
 
+DropletTracker::State DropletTracker::state() const {
+  State s{m_overlapFraction, m_droplets, {m_owner.begin(), m_owner.end()}, m_frames, m_lastTime};
+  std::sort(s.owner.begin(), s.owner.end());  // a stable order: the map's is not
+  return s;
+}
+
+DropletTracker DropletTracker::fromState(State state) {
+  DropletTracker t(state.overlapFraction);
+  for (const auto& [id, serial] : state.owner) {
+    if (serial >= state.droplets.size()) {
+      std::ostringstream s;
+      s << "particle " << id << " is owned by droplet " << serial << " of " << state.droplets.size();
+      throw ConfigError("/outcomes/tracker/owner", s.str());
+    }
+  }
+  t.m_droplets = std::move(state.droplets);
+  t.m_owner.insert(state.owner.begin(), state.owner.end());
+  t.m_frames = state.frames;
+  t.m_lastTime = state.lastTime;
+  return t;
+}
+
 std::vector<std::size_t> DropletTracker::addFrame(Real t, const SnapshotView& view, const LiquidBodies& bodies,
                                                   const DropletFrame& frame) {
   if (!std::isfinite(t) || (m_frames > 0 && !(t > m_lastTime))) {

@@ -6,6 +6,7 @@ add_library(sph_io
   hdf5_file.cpp
   snapshot_writer.cpp
   checkpoint.cpp
+  outcome_state.cpp
 )
 add_library(sph::io ALIAS sph_io)
 target_link_libraries(sph_io

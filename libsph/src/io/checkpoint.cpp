@@ -18,7 +18,7 @@ constexpr const char* kFormat = "sph-checkpoint";
 }  // namespace
 
 void writeCheckpoint(const std::filesystem::path& file, const ParticleSet& particles, Real time, long step,
-                     const std::string& configJson) {
+                     const std::string& configJson, const std::string& driverState) {
   std::error_code ec;
   if (file.has_parent_path()) {
     std::filesystem::create_directories(file.parent_path(), ec);
@@ -41,6 +41,7 @@ void writeCheckpoint(const std::filesystem::path& file, const ParticleSet& parti
     h5.setStringAttribute("sph_version", kVersion);
     h5.setStringAttribute("git_commit", kGitCommit);
     h5.setStringAttribute("config", configJson);
+    if (!driverState.empty()) h5.setStringAttribute("driver_state", driverState);
     h5.close();
   } catch (...) {
     std::filesystem::remove(tmp, ec);
@@ -72,6 +73,7 @@ CheckpointState readCheckpoint(const std::filesystem::path& file) {
   state.configJson = h5.stringAttribute("config");
   state.sphVersion = h5.stringAttribute("sph_version");
   state.gitCommit = h5.stringAttribute("git_commit");
+  if (h5.hasAttribute("driver_state")) state.driverState = h5.stringAttribute("driver_state");
 
   std::vector<Vec3> x = h5.readVec3s("position");
   std::vector<Vec3> v = h5.readVec3s("velocity");

@@ -377,8 +377,9 @@ CaseConfig filmAtRest(const ImpactSpec& spec, int halfCells, Real endTime, Real 
 }
 
 long runImpact(const ImpactCase& impact, diagnostics::ImpactOutcomeAccumulator& outcome,
-               const ImpactFrameCallback& onFrame) {
-  Simulation sim(impact.config);
+               const ImpactFrameCallback& onFrame, std::optional<InitialState> resume) {
+  const bool resumed = resume.has_value();
+  Simulation sim = resumed ? Simulation(impact.config, std::move(*resume)) : Simulation(impact.config);
   const Dimension dim = impact.config.numerics.dimension;
   // With mirror planes the outcomes are taken on the unfolded whole flow, so every
   // definition (contact diameter, fragments, splashed mass) reads exactly as on a full run.
@@ -391,7 +392,7 @@ long runImpact(const ImpactCase& impact, diagnostics::ImpactOutcomeAccumulator& 
     const auto& f = outcome.addFrame(sim.time() - impact.contactTime, diagnostics::viewOf(ps, dim, origins, &whole));
     if (onFrame) onFrame(sim, f);
   };
-  frame();
+  if (!resumed) frame();  // a resumed run's frames up to its time are in `outcome` already
   const Real end = impact.config.run.endTime;
   const long frames = std::lround((end - impact.contactTime) / impact.outputInterval);
   for (long k = 0; k <= frames; ++k) {

@@ -196,6 +196,56 @@ INSTANTIATE_TEST_SUITE_P(PromptAndCrown, SplashTiming,
                          ::testing::Values(std::pair<Real, SplashKind>{0.2, SplashKind::Prompt},
                                            std::pair<Real, SplashKind>{0.6, SplashKind::Crown}));
 
+// The state a case checkpoint saves (sph-batch): an accumulator restored from it after frame 2
+// goes on exactly as the original over frames 3 and 4. The droplet detaches at frame 2, so the
+// restored tracker must know its particles to count it once (a fresh tracker would count it again).
+TEST(ImpactOutcome, AnAccumulatorRestoredFromItsStateContinuesExactlyAsTheOriginal) {
+  const Real hf = 2 * kDx;
+  auto frame = [&](int k) {
+    Cloud c(Dimension::Three, kDx);
+    if (k == 0) {
+      c.film(35 * kDx, hf);
+      c.blob(Vec3(0, 0, 20 * kDx), 4 * kDx, Vec3(0, 0, -kU));
+    } else {
+      c = crownFrame(hf, 14 * kDx, 6.5 * kDx);  // the same particles (ids) in every frame
+    }
+    if (k >= 2) {  // a droplet rising from frame 2 on
+      for (int p = 0; p < 16; ++p) {
+        c.add(Vec3(20 * kDx + p * kDx, 0, (20.0 + 2 * k) * kDx), Vec3(1.0, 0, 1.0),
+              p < 6 ? LiquidOrigin::Drop : LiquidOrigin::Film);
+      }
+    }
+    return c;
+  };
+  ImpactOutcomeAccumulator original(geometry(hf));
+  for (int k = 0; k <= 2; ++k) original.addFrame(tOfStar(0.2 * k), frame(k).view());
+  ImpactOutcomeAccumulator restored = ImpactOutcomeAccumulator::restore(geometry(hf), OutcomeSettings{}, original.state());
+  for (int k = 3; k <= 4; ++k) {
+    const FrameOutcome& a = original.addFrame(tOfStar(0.2 * k), frame(k).view());
+    const FrameOutcome& b = restored.addFrame(tOfStar(0.2 * k), frame(k).view());
+    EXPECT_EQ(a.dropletsCounted, b.dropletsCounted) << "frame " << k;
+    EXPECT_EQ(a.crown->height, b.crown->height);
+  }
+  const ImpactSummary a = original.summary(), b = restored.summary();
+  EXPECT_EQ(a.frames, 5u);
+  EXPECT_EQ(b.frames, 5u);
+  EXPECT_EQ(a.dropletsCounted, 1u);
+  EXPECT_EQ(b.dropletsCounted, 1u);
+  EXPECT_EQ(a.firstDetachmentTime, b.firstDetachmentTime);
+  EXPECT_EQ(a.contactTime, b.contactTime);
+  EXPECT_EQ(a.crownHeightMax, b.crownHeightMax);
+  EXPECT_EQ(a.dropMass, b.dropMass);
+  EXPECT_EQ(a.splashedMassFraction, b.splashedMassFraction);
+  EXPECT_EQ(a.regime, b.regime);
+  EXPECT_EQ(a.splashKind, b.splashKind);
+  ASSERT_EQ(original.tracker().droplets().size(), restored.tracker().droplets().size());
+  EXPECT_EQ(original.tracker().droplets()[0].lastSeenTime, restored.tracker().droplets()[0].lastSeenTime);
+  // A state from other settings is refused, naming the setting.
+  OutcomeSettings other;
+  other.trackerOverlapFraction = 0.25;
+  EXPECT_THROW(ImpactOutcomeAccumulator::restore(geometry(hf), other, original.state()), ConfigError);
+}
+
 TEST(Energies, AreTheKineticAndPotentialEnergiesOfTheLiquidOnly) {
   Cloud c(Dimension::Three, kDx);
   c.add(Vec3(0, 0, 0.002), Vec3(3, 0, 4));

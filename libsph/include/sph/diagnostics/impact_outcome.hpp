@@ -105,6 +105,24 @@ class ImpactOutcomeAccumulator {
   /// The summary of the frames so far, with the regime decided from them.
   ImpactSummary summary() const;
 
+  /// What the accumulator has gathered (its geometry and settings come from the case), for a
+  /// checkpoint of a run in progress: restore() with the same geometry and settings continues
+  /// exactly as this accumulator would (sph-batch's case checkpoints, sph::io::outcome_state).
+  struct State {
+    std::vector<FrameOutcome> series;
+    DropletTracker::State tracker;
+    Real dropMass = 0.0;
+    bool touched = false;
+    std::optional<Real> contactTime;
+    std::optional<Real> reboundTime;
+    std::optional<Real> reboundVelocity;
+  };
+  State state() const;
+  /// @throws ConfigError on bad geometry or settings, or a state whose tracker does not match
+  ///   settings.trackerOverlapFraction.
+  static ImpactOutcomeAccumulator restore(const ImpactGeometry& geometry, const OutcomeSettings& settings,
+                                          State state);
+
  private:
   ImpactGeometry m_geometry;
   OutcomeSettings m_settings;

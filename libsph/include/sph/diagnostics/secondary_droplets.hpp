@@ -3,6 +3,7 @@
 /// tracker that counts each droplet once across frames.
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "sph/diagnostics/liquid_bodies.hpp"
@@ -91,6 +92,19 @@ class DropletTracker {
   const std::vector<TrackedDroplet>& droplets() const { return m_droplets; }
   std::size_t count() const { return m_droplets.size(); }
   std::size_t frames() const { return m_frames; }
+
+  /// Everything the tracker holds, for a checkpoint of a run in progress (sph-batch): a
+  /// tracker rebuilt by fromState() continues exactly as this one would.
+  struct State {
+    Real overlapFraction = 0.5;
+    std::vector<TrackedDroplet> droplets;
+    std::vector<std::pair<std::int64_t, std::size_t>> owner;  ///< particle id -> serial, sorted by id
+    std::size_t frames = 0;
+    Real lastTime = 0.0;
+  };
+  State state() const;
+  /// @throws ConfigError on an overlap fraction outside (0, 1] or an owner serial out of range.
+  static DropletTracker fromState(State state);
 
  private:
   Real m_overlapFraction;

@@ -25,13 +25,16 @@ struct CheckpointState {
   std::string configJson;  ///< the resolved case the run was started with
   std::string sphVersion;  ///< sph::kVersion of the writer
   std::string gitCommit;   ///< sph::kGitCommit of the writer
+  std::string driverState; ///< what the program that wrote it keeps beside the particles ("" when none)
 };
 
 /// Writes a checkpoint atomically: into `<file>.tmp`, then renamed onto `file`, so an
 /// interrupted write leaves the previous checkpoint intact. The parent folder is created if
-/// needed. @throws IoError on any file-system or HDF5 failure.
+/// needed. `driverState`, when not empty, is stored as the attribute "driver_state" (sph-batch:
+/// the outcome accumulator of the case in progress, sph/io/outcome_state.hpp).
+/// @throws IoError on any file-system or HDF5 failure.
 void writeCheckpoint(const std::filesystem::path& file, const ParticleSet& particles, Real time, long step,
-                     const std::string& configJson);
+                     const std::string& configJson, const std::string& driverState = "");
 
 /// Reads a checkpoint written by writeCheckpoint and restores the particles through
 /// ParticleSet::assign (density_rate is restored afterwards).

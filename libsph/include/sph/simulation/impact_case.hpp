@@ -9,16 +9,16 @@
 /// fields of ImpactCase and in docs/input_format.md ("Impact cases").
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sph/core/types.hpp"
 #include "sph/diagnostics/impact_outcome.hpp"
 #include "sph/simulation/case_config.hpp"
+#include "sph/simulation/simulation.hpp"
 
 namespace sph {
-
-class Simulation;
 
 /// A liquid's properties [SI].
 struct Liquid {
@@ -170,10 +170,13 @@ using ImpactFrameCallback = std::function<void(const Simulation&, const diagnost
 
 /// Runs an impact: frames at simulated time 0 and then at contactTime + k Δt_out (k ≥ 0)
 /// until the end; each is fed to `outcome` with the outcome time t − contactTime.
-/// @returns the number of steps taken.
+/// `resume`, when given, is the state of this run at one of its frames (a checkpoint's owned
+/// particles, time and step) and `outcome` the accumulator as it was after that frame: the run
+/// goes on from there with the next frame, and ends bit for bit as the uninterrupted run.
+/// @returns the number of steps taken (counted from the start of the run).
 /// @throws ConfigError (the case cannot be built) or NumericalError (it diverged); the
 ///   frames before the failure stay in `outcome`.
 long runImpact(const ImpactCase& impact, diagnostics::ImpactOutcomeAccumulator& outcome,
-               const ImpactFrameCallback& onFrame = {});
+               const ImpactFrameCallback& onFrame = {}, std::optional<InitialState> resume = std::nullopt);
 
 }  // namespace sph
