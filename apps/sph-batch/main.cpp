@@ -308,16 +308,6 @@ json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, i
     long saves = 0;
     steps = sph::runImpact(*built, *outcome, [&](const sph::Simulation& sim, const sph::diagnostics::FrameOutcome& f) {
       steps = sim.stepCount();
-      if (opt.checkpointSeconds > 0 && f.timeStar < endStar - 1e-9 && seconds(lastSave) >= opt.checkpointSeconds) {
-        sph::app::writePartial(partial, sim, *outcome, wallBefore + seconds(start), config, resumedFrom);
-        lastSave = std::chrono::steady_clock::now();
-        if (opt.abortAfterCheckpoints >= 0 && ++saves >= opt.abortAfterCheckpoints) {
-          std::printf("    case %zu: saved at t* = %.2f; exiting (--abort-after-checkpoints %ld)\n", c.index,
-                      f.timeStar, opt.abortAfterCheckpoints);
-          std::fflush(stdout);
-          std::_Exit(75);  // as a kill: no record, no tables
-        }
-      }
       // With mirror planes the snapshot is the unfolded whole flow (its liquid; walls are left
       // out), what the outcomes were computed on.
       if (series) {
@@ -331,6 +321,22 @@ json runCase(const sph::io::BatchCase& c, const fs::path& dir, bool snapshots, i
                     100.0 * f.timeStar / endStar, sim.stepCount(), f.beta, sph::app::formatDuration(seconds(start)).c_str());
         std::fflush(stdout);
         nextReport += 0.25 * endStar;
+      }
+      // Saved last, after the frame's snapshot: a resumed run has every frame up to its time.
+      if (opt.checkpointSeconds > 0 && f.timeStar < endStar - 1e-9 && seconds(lastSave) >= opt.checkpointSeconds) {
+        // A save that cannot be written costs the case nothing but its resumability.
+        try {
+          sph::app::writePartial(partial, sim, *outcome, wallBefore + seconds(start), config, resumedFrom);
+        } catch (const sph::IoError& e) {
+          std::printf("    case %zu: could not save the case in progress (it goes on): %s\n", c.index, e.what());
+        }
+        lastSave = std::chrono::steady_clock::now();
+        if (opt.abortAfterCheckpoints >= 0 && ++saves >= opt.abortAfterCheckpoints) {
+          std::printf("    case %zu: saved at t* = %.2f; exiting (--abort-after-checkpoints %ld)\n", c.index,
+                      f.timeStar, opt.abortAfterCheckpoints);
+          std::fflush(stdout);
+          std::_Exit(75);  // as a kill: no record, no tables
+        }
       }
     }, std::move(resume));
     bar.clear();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -150,9 +151,9 @@ TEST(SphBatch, ResumeAfterAKilledBatchGivesTheUninterruptedTables) {
 TEST(SphBatch, ACaseKilledMidRunResumesFromItsSaveAndEndsAsTheUninterruptedRun) {
   const fs::path d = workDir("mid_case");
   const std::string batch = (kCases / "mid_case_batch.json").string();
-  ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1 --checkpoint-every 0", d / "whole.txt"), 0)
+  ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1 --snapshots --checkpoint-every 0", d / "whole.txt"), 0)
       << slurp(d / "whole.txt");
-  const std::string out = " -o " + (d / "pieces").string() + " --threads 1 --checkpoint-every 1e-9";
+  const std::string out = " -o " + (d / "pieces").string() + " --threads 1 --snapshots --checkpoint-every 1e-9";
   // Saved at every frame, killed after the 6th save (t* ≈ 0.4) and then after 7 more (t* ≈ 1.1).
   EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 6", d / "first.txt"), 75) << slurp(d / "first.txt");
   EXPECT_FALSE(fs::exists(d / "pieces" / "cases")) << "a killed case leaves no record";
@@ -174,6 +175,33 @@ TEST(SphBatch, ACaseKilledMidRunResumesFromItsSaveAndEndsAsTheUninterruptedRun) 
   EXPECT_LT(rec["resumed_from"][0]["t_star"].get<double>(), 0.9);
   EXPECT_GT(rec["resumed_from"][1]["t_star"].get<double>(), 0.9);
   EXPECT_TRUE(fs::is_empty(d / "pieces" / "partial"));
+  // Every frame's snapshot, once: the save follows the frame's snapshot, and a resumed series
+  // keeps those up to the restart time.
+  auto snapshots = [](const fs::path& run) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(run / "snapshots" / "wet-splash" / "snapshots")) {
+      names.push_back(e.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  EXPECT_EQ(snapshots(d / "pieces"), snapshots(d / "whole"));
+  EXPECT_EQ(snapshots(d / "whole").size(), 17u);  // the initial frame and t* = 0, 0.1, ..., 1.5
+}
+
+// A save that cannot be written (here DIR/partial is a file) does not stop the case: it says
+// so and ends as the uninterrupted run.
+TEST(SphBatch, ASaveThatCannotBeWrittenLeavesTheCaseRunning) {
+  const fs::path d = workDir("unwritable_save");
+  const std::string batch = (kCases / "mid_case_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1", d / "whole.txt"), 0) << slurp(d / "whole.txt");
+  fs::create_directories(d / "out");
+  std::ofstream(d / "out" / "partial") << "a file where the saves' folder would be";
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1 --checkpoint-every 1e-9", d / "out.txt"), 0)
+      << slurp(d / "out.txt");
+  EXPECT_NE(slurp(d / "out.txt").find("could not save the case in progress (it goes on)"), std::string::npos)
+      << slurp(d / "out.txt");
+  EXPECT_EQ(table(d / "out" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
 }
 
 // A save that does not belong to the case (other inputs, or a damaged file) is not used: the
