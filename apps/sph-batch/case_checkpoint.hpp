@@ -2,8 +2,9 @@
 // A case in progress, saved at an outcome frame so that a killed batch resumes it there
 // instead of from its start: <dir>/partial/<hash>.h5, a checkpoint (sph/io/checkpoint.hpp) of
 // the owned particles with the outcome accumulator's state (sph/io/outcome_state.hpp) and the
-// wall time spent so far beside them. A resumed case ends bit for bit as the uninterrupted
-// run (same code, same case, same thread count: the solver's restart guarantee).
+// wall time spent so far beside them. A resumed case ends as the uninterrupted run (same code,
+// same case, same thread count): bit for bit on a whole domain, to round-off between mirror
+// planes, whose ghosts the restart rebuilds (the solver's restart guarantees).
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -12,7 +12,7 @@
 // input found when it is built, divergence) is recorded with its status and message and the
 // batch goes on. A case in progress is saved every --checkpoint-every seconds of wall time
 // (at an outcome frame, <dir>/partial/<hash>.h5), so a killed batch resumes it from there,
-// bit for bit as the uninterrupted run. docs/batch.md describes the batch file and the outputs.
+// as the uninterrupted run (bit for bit; to round-off with mirror planes). docs/batch.md describes the batch file and the outputs.
 // Exit codes: 0 the batch ran (failed cases are in the tables), 1 usage, 2 bad batch file,
 // 4 a file could not be read or written.
 #include <algorithm>
@@ -70,7 +70,7 @@ void usage(std::FILE* to) {
                "                     20000 particles of the case, at most all cores)\n"
                "  --checkpoint-every S  save a case in progress every S seconds of wall time (default\n"
                "                     600; 0: never), at an outcome frame, in DIR/partial/: a killed\n"
-               "                     batch resumes the case there, bit for bit as an uninterrupted run\n"
+               "                     batch resumes the case there and ends it as an uninterrupted run\n"
                "  --stop-after N     stop after running N cases (a test hook: simulates a killed batch)\n"
                "  --abort-after-checkpoints N  exit after N saves (a test hook: a kill mid-case)\n"
                "  --version          print the version and exit\n"

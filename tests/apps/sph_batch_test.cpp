@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -144,49 +145,73 @@ TEST(SphBatch, ResumeAfterAKilledBatchGivesTheUninterruptedTables) {
 }
 
 // A batch killed in the middle of a case: the case resumes from its last save (an outcome
-// frame) and ends bit for bit as the uninterrupted run: the row, the time series (β, the crown,
-// the droplets counted by the tracker) and the steps. The case splashes (droplets from t* = 0.9),
-// and the kills fall before and after the first detachment, so the tracker's state is
-// carried across a restart.
+// frame) and ends as the uninterrupted run. On the whole domain bit for bit (the row, the time
+// series, the steps, the snapshots); between mirror planes, whose ghosts a restart rebuilds (the
+// sums then run in another order, docs/input_format.md), to round-off. The case splashes
+// (droplets from t* = 0.9) and is killed before and after its first detachment, so the
+// tracker's state is carried across a restart.
 TEST(SphBatch, ACaseKilledMidRunResumesFromItsSaveAndEndsAsTheUninterruptedRun) {
   const fs::path d = workDir("mid_case");
   const std::string batch = (kCases / "mid_case_batch.json").string();
   ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1 --snapshots --checkpoint-every 0", d / "whole.txt"), 0)
       << slurp(d / "whole.txt");
   const std::string out = " -o " + (d / "pieces").string() + " --threads 1 --snapshots --checkpoint-every 1e-9";
-  // Saved at every frame, killed after the 6th save (t* ≈ 0.4) and then after 7 more (t* ≈ 1.1).
+  // Saved at every frame. The whole-domain case is killed after its 6th save (t* = 0.4) and
+  // after 7 more (t* = 1.1); the mirrored case after its 10th (t* = 0.8).
   EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 6", d / "first.txt"), 75) << slurp(d / "first.txt");
   EXPECT_FALSE(fs::exists(d / "pieces" / "cases")) << "a killed case leaves no record";
   ASSERT_EQ(fs::exists(d / "pieces" / "partial"), true);
   EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 7", d / "second.txt"), 75) << slurp(d / "second.txt");
-  ASSERT_EQ(run(batch + out, d / "third.txt"), 0) << slurp(d / "third.txt");
-  EXPECT_NE(slurp(d / "second.txt").find("resumed from"), std::string::npos) << slurp(d / "second.txt");
-  EXPECT_NE(slurp(d / "third.txt").find("resumed from"), std::string::npos) << slurp(d / "third.txt");
+  EXPECT_EQ(run(batch + out + " --abort-after-checkpoints 10", d / "third.txt"), 75) << slurp(d / "third.txt");
+  ASSERT_EQ(run(batch + out, d / "fourth.txt"), 0) << slurp(d / "fourth.txt");
+  for (const char* log : {"second.txt", "third.txt", "fourth.txt"}) {
+    EXPECT_NE(slurp(d / log).find("resumed from"), std::string::npos) << slurp(d / log);
+  }
   const auto whole = table(d / "whole" / "outcomes.csv"), pieces = table(d / "pieces" / "outcomes.csv");
-  EXPECT_EQ(pieces, whole);
-  EXPECT_EQ(series(d / "pieces"), series(d / "whole"));
-  ASSERT_EQ(whole.size(), 2u);
-  EXPECT_EQ(cellOf(whole, 1, "regime"), "splash");
-  EXPECT_NE(cellOf(whole, 1, "N_s_counted"), "0");
-  // The record says where it was resumed (two pieces before the last); the save is gone.
-  const json rec = json::parse(slurp(d / "pieces" / "cases" / (cellOf(pieces, 1, "hash") + ".json")));
-  ASSERT_TRUE(rec.contains("resumed_from")) << rec.dump().substr(0, 400);
-  EXPECT_EQ(rec["resumed_from"].size(), 2u);
-  EXPECT_LT(rec["resumed_from"][0]["t_star"].get<double>(), 0.9);
-  EXPECT_GT(rec["resumed_from"][1]["t_star"].get<double>(), 0.9);
+  ASSERT_EQ(whole.size(), 3u);
+  ASSERT_EQ(pieces.size(), 3u);
+  EXPECT_EQ(pieces[0], whole[0]);
+  EXPECT_EQ(pieces[1], whole[1]);  // the whole domain: every cell, bit for bit
+  EXPECT_EQ(series(d / "pieces")[0], series(d / "whole")[0]);
+  for (std::size_t k = 0; k < whole[2].size(); ++k) {  // the mirrored case: to round-off
+    char* end = nullptr;
+    const double a = std::strtod(whole[2][k].c_str(), &end);
+    const bool number = end != whole[2][k].c_str() && *end == '\0';
+    if (number && std::isfinite(a)) {
+      EXPECT_NEAR(std::strtod(pieces[2][k].c_str(), nullptr), a, 1e-6 * std::abs(a)) << whole[0][k];
+    } else {
+      EXPECT_EQ(pieces[2][k], whole[2][k]) << whole[0][k];
+    }
+  }
+  for (std::size_t row : {1u, 2u}) {
+    EXPECT_EQ(cellOf(whole, row, "regime"), "splash");
+    EXPECT_NE(cellOf(whole, row, "N_s_counted"), "0");
+    EXPECT_EQ(cellOf(pieces, row, "N_s_counted"), cellOf(whole, row, "N_s_counted"));
+  }
+  // The records say where they were resumed; the saves are gone.
+  auto resumedFrom = [&](std::size_t row) {
+    const json rec = json::parse(slurp(d / "pieces" / "cases" / (cellOf(pieces, row, "hash") + ".json")));
+    return rec.value("resumed_from", json::array());
+  };
+  ASSERT_EQ(resumedFrom(1).size(), 2u);
+  EXPECT_LT(resumedFrom(1)[0]["t_star"].get<double>(), 0.9);
+  EXPECT_GT(resumedFrom(1)[1]["t_star"].get<double>(), 0.9);
+  ASSERT_EQ(resumedFrom(2).size(), 1u);
   EXPECT_TRUE(fs::is_empty(d / "pieces" / "partial"));
   // Every frame's snapshot, once: the save follows the frame's snapshot, and a resumed series
   // keeps those up to the restart time.
-  auto snapshots = [](const fs::path& run) {
+  auto snapshots = [](const fs::path& run, const std::string& name) {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(run / "snapshots" / "wet-splash" / "snapshots")) {
+    for (const auto& e : fs::directory_iterator(run / "snapshots" / name / "snapshots")) {
       names.push_back(e.path().filename().string());
     }
     std::sort(names.begin(), names.end());
     return names;
   };
-  EXPECT_EQ(snapshots(d / "pieces"), snapshots(d / "whole"));
-  EXPECT_EQ(snapshots(d / "whole").size(), 17u);  // the initial frame and t* = 0, 0.1, ..., 1.5
+  for (const std::string name : {"wet-splash", "wet-splash-mirror"}) {
+    EXPECT_EQ(snapshots(d / "pieces", name), snapshots(d / "whole", name)) << name;
+    EXPECT_EQ(snapshots(d / "whole", name).size(), 17u) << name;  // the initial frame and t* = 0, 0.1, ..., 1.5
+  }
 }
 
 // A save that cannot be written (here DIR/partial is a file) does not stop the case: it says

@@ -2,8 +2,8 @@
 /// @file The state of an impact's outcome accumulator as JSON, for a checkpoint of a case in
 /// progress (sph-batch writes it beside the particles, sph/io/checkpoint.hpp): frames, tracked
 /// droplets, contact and rebound times. Every double is written so that it reads back bit for
-/// bit (17 significant digits; NaN and infinities as the strings "nan", "inf", "-inf"), so a
-/// case resumed from it ends exactly as the uninterrupted run.
+/// bit (17 significant digits; NaN and infinities as the strings "nan", "inf", "-inf"): the
+/// outcomes of a resumed case differ from the uninterrupted run's only as much as its particles do.
 #include <nlohmann/json.hpp>
 
 #include "sph/diagnostics/impact_outcome.hpp"

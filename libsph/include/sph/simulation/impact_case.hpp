@@ -172,7 +172,8 @@ using ImpactFrameCallback = std::function<void(const Simulation&, const diagnost
 /// until the end; each is fed to `outcome` with the outcome time t − contactTime.
 /// `resume`, when given, is the state of this run at one of its frames (a checkpoint's owned
 /// particles, time and step) and `outcome` the accumulator as it was after that frame: the run
-/// goes on from there with the next frame, and ends bit for bit as the uninterrupted run.
+/// goes on from there with the next frame, and ends as the uninterrupted run (bit for bit; to
+/// round-off with mirror planes, whose ghosts are rebuilt at the restart).
 /// @returns the number of steps taken (counted from the start of the run).
 /// @throws ConfigError (the case cannot be built) or NumericalError (it diverged); the
 ///   frames before the failure stay in `outcome`.
