@@ -9,10 +9,12 @@
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d.csv
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_3d.csv 3 [R/dx,...]
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d_csf.csv 2 10,15,20 csf-free-surface
+//   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_3d.csv 3 12 tartakovsky-meakin-2005 30,150
 //
 // The 4th argument is the surface-tension model (/numerics/surface_tension/model). The CSF
 // model imposes the contact angle directly (its wall condition), the pair force through the
-// wetting calibration.
+// wetting calibration. The 5th, a list of requested angles [deg] (default 30,60,90,120,150),
+// lets several processes share a resolution's sessile drops (each appends its own rows).
 //
 // In 3-D only the sessile angles are measured (the square patch is a 2-D check), at R/dx = 8
 // unless a list is given.
@@ -57,6 +59,11 @@ int main(int argc, char** argv) {
     std::stringstream list(argv[3]);
     for (std::string item; std::getline(list, item, ',');) resolutions.push_back(std::stoi(item));
   }
+  std::vector<int> targets{30, 60, 90, 120, 150};
+  if (argc > 5) {
+    targets.clear();
+    for (const std::string& item : sph::bench::splitCommas(argv[5])) targets.push_back(std::stoi(item));
+  }
   sph::bench::ResumableCsv table(csv, "check,r_over_dx,target,value,extra", 3);
   for (int across : resolutions) {
     if (!threeD) {
@@ -74,7 +81,7 @@ int main(int argc, char** argv) {
         std::printf("  circularity %.4f, max speed / (sigma/mu) %.2e\n", circularity, spurious);
       }
     }
-    for (int target : {30, 60, 90, 120, 150}) {
+    for (int target : targets) {
       const std::string key = sph::bench::ResumableCsv::key("sessile_angle", across, target);
       if (table.done(key)) continue;
       std::printf("sessile drop, theta = %d deg, R/dx = %d ...\n", target, across);
