@@ -676,12 +676,16 @@ class Report:
                "| case | D/Δx | δ | frames (t*) | n | t0* (free) | C | C_YW | C vs YW | result n | result C |",
                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         self.yw = {}
+        # The wet cases without an outcome (not run, or refused: films thinner than five layers)
+        # are most of a level's rows until its wet sweep runs; they are counted below the table
+        # instead of a row each, so the page shows the cases that ran.
+        without_outcome = []
         for L in self.levels:
             per_n, per_c = [], []
             for c in self.wet(L):
                 st = c.brief_state()
                 if st:
-                    md.append(f"| {c.name} | {L} | {fmt(c['delta'], 3)} | – | – | – | – | – | – | {st} | {st} |")
+                    without_outcome.append(c)
                     if not c.refused:
                         per_n.append((c.name, Verdict(st)))
                         per_c.append((c.name, Verdict(st)))
@@ -713,8 +717,30 @@ class Report:
             self.add("crown radius exponent vs Yarin–Weiss ½", f"±{YW_EXPONENT_TOL}", L, nr or combine(per_n))
             self.add("crown radius prefactor vs Yarin–Weiss (2/(3δ))^¼", f"±{100 * YW_PREFACTOR_TOL:.0f} %", L,
                      nr or combine(per_c))
+        md += self.without_outcome_lines(without_outcome)
         md += ["", "![crown radius](img/campaign_crown_radius.png)", ""]
         self.plot_crown_radius()
+
+    @staticmethod
+    def without_outcome_lines(cases):
+        """One line per level for the cases a per-case table leaves out: how many have not run
+        (named when few) and each distinct failure with its cases (the "Failed cases" list of the
+        page has the messages whole)."""
+        if not cases:
+            return []
+        out = ["", "Not in the table (the cases without an outcome):", ""]
+        for L in sorted({c.level for c in cases}):
+            at = [c for c in cases if c.level == L]
+            pending = [c.name for c in at if c.status == "pending"]
+            parts = ([f"{len(pending)} not run" + (f" ({', '.join(pending)})" if len(pending) <= 4 else "")]
+                     if pending else [])
+            groups = {}
+            for c in at:
+                if c.status != "pending":
+                    groups.setdefault(c.brief_state(), []).append(c.name)
+            parts += [f"{len(names)} {state}" for state, names in groups.items()]
+            out.append(f"- D/Δx = {L}: " + "; ".join(parts))
+        return out
 
     def splash_onset(self):
         md = self.md

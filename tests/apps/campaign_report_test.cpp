@@ -225,10 +225,38 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
   for (double we : {400.0, 600.0, 700.0, 800.0, 1000.0}) {
     dry.push_back(wetCase("wet_g50_We" + std::to_string(int(we)), "glycerol-50", 1126, 6.0e-3, 0.068, we, 4000));
   }
+  // Wet cases without an outcome: at D/dx = 16 one refused over a film of its own (too thin for
+  // the resolution), at D/dx = 24 one not run (that level's only case).
+  json thin = wetCase("wet_water_thin", "water", 998, 1.0e-3, 0.0728, 250.0, 2400);
+  thin["status"] = "invalid";
+  thin["message"] = "/film_thickness: must hold at least 5 particle layers (the pair force's range)";
+  thin["h_f"] = thin["sweep_film_thickness"] = 0.1e-3;
+  thin["delta"] = 0.05;
+  thin["K_cossali"] = sph::cossaliSplashThreshold(0.05);
+  json pendingWet = wetCase("wet_water_pending", "water", 998, 1.0e-3, 0.0728, 250.0, 2400);
+  pendingWet["status"] = "pending";
+  pendingWet["resolution"] = 24;
+  for (json* c : {&thin, &pendingWet}) {
+    (*c)["regime"] = (*c)["beta_max"] = (*c)["H_c_max"] = (*c)["t_star_H_max"] = nullptr;
+    (*c)["time_series"] = json::object();
+  }
+  dry.push_back(thin);
   writeTable(d / "res16", dry);
+  writeTable(d / "res24", json::array({pendingWet}));
   ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   const auto t = targets(d / "docs");
+
+  // The crown-radius table has a row for each wet case that ran; the others are counted per
+  // level below it, each failure with its message.
+  const std::string crown = md.substr(md.find("## 5."), md.find("## 6.") - md.find("## 5."));
+  EXPECT_TRUE(contains(crown, "| wet_water_We200 |")) << crown;
+  EXPECT_FALSE(contains(crown, "| wet_water_thin |")) << crown;
+  EXPECT_FALSE(contains(crown, "| wet_water_pending |")) << crown;
+  EXPECT_TRUE(contains(crown, "- D/Δx = 16: 1 failed (invalid): /film_thickness: must hold at least 5 particle "
+                              "layers …"))
+      << crown;
+  EXPECT_TRUE(contains(crown, "- D/Δx = 24: 1 not run (wet_water_pending)")) << crown;
 
   // Per case: the pass and the miss, with the miss's size.
   EXPECT_TRUE(contains(caseLine(md, "## 1.", "dry_U2"), "| +5.0 % |")) << md;
@@ -256,11 +284,11 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
   EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_We200"), "| +0.0 % |")) << caseLine(md, "## 5.", "wet_water_We200");
   EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_We200"), "R jumps at 2.50")) << caseLine(md, "## 5.", "wet_water_We200");
   EXPECT_EQ(resultOf(t, "crown radius prefactor", "16"), "pass");
-  EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water", "16", &note), "pass") << note;
+  EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water, h_f/D = 0.1", "16", &note), "pass") << note;
   EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (glycerol-50", "16", &note), "FAIL") << note;
   EXPECT_TRUE(contains(note, "misses ±15 % by")) << note;
-  EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16"), "pass");
-  EXPECT_EQ(resultOf(t, "secondary droplets grow with K above K_c (water", "16", &note), "pass") << note;
+  EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water, h_f/D = 0.1", "16"), "pass");
+  EXPECT_EQ(resultOf(t, "secondary droplets grow with K above K_c (water, h_f/D = 0.1", "16", &note), "pass") << note;
   // Nothing that did not run reads as a pass anywhere.
   int passes = 0, rows = 0;
   for (const auto& r : t) {
@@ -308,7 +336,7 @@ TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermi
   std::string note;
   EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16", &note), "undetermined") << note;
   EXPECT_TRUE(contains(note, "H_c still rising at t*_end in 5 of 5 crown cases")) << note;
-  EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water", "16", &note), "FAIL") << note;
+  EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water, h_f/D = 0.1", "16", &note), "FAIL") << note;
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   EXPECT_TRUE(contains(md, "- water, h_f/D = 0.1, D/Δx = 16: run length: the crown was still rising at the last "
                            "frame (t*_end = 3) in 5 of 5 crown cases"))
