@@ -4,7 +4,8 @@
 // circle. One CSV row per run, appended as each finishes, so an interrupted run resumes.
 // Columns check,r_over_dx,target,value,extra: for the square patch value = circularity and
 // extra = max speed/(σ/μ); for a sessile drop value = angle [deg] and extra = its drift over
-// the two capillary times before the samples [deg] (checks::settleAndMeasure).
+// the two capillary times before the samples [deg] (checks::settleAndMeasure), or value =
+// "refused" when the angle lies outside the wetting calibration at that resolution.
 //
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_2d.csv
 //   build/release/bench/validation/sph_capillarity_report docs/data/capillarity_3d.csv 3 [R/dx,...]
@@ -96,7 +97,10 @@ int main(int argc, char** argv) {
         std::printf("  measured %.1f deg after %g capillary times (%+.1f deg over the two before)\n", r.angle,
                     r.settleTime, r.drift);
       } catch (const sph::ConfigError& e) {
-        std::printf("  refused, not recorded: %s\n", e.what());  // e.g. outside the calibrated range
+        // Outside the calibrated range at this resolution: recorded, so the report says the
+        // solver refuses the request there (surface_tension_report.py names the range).
+        table.append(key, sph::bench::ResumableCsv::key("refused", ""));
+        std::printf("  refused: %s\n", e.what());
       }
     }
   }

@@ -167,21 +167,38 @@ TEST(SurfaceTensionCalibration, RejectsMalformedTablesNamingTheLine) {
 
 TEST(SurfaceTensionCalibration, BuiltInTablesHoldTheMeasured2DAnd3DCalibrations) {
   const auto cal = physics::SurfaceTensionCalibration::builtIn();
-  // Every tabled drop resolution spans the angles issue 3 asks for, 30-150° (docs/validation.md §2).
+  const physics::CalibrationKey key3d{Dimension::Three, "cubic-spline", 1.3, 5.0};
+  // The tabled drop resolutions and the angles each spans (docs/validation.md §2): every one
+  // spans the 30-150° issue 3 asks for, except the 3-D drop of R = 8 dx, on which no cap
+  // flatter than ≈ 38° holds (a 30° cap of that size is 3.6 dx high, inside the force's range
+  // H = 5 dx: at λ ≥ 1.05 the sweep's drops pin at 37.7° or spread into a film).
   const struct {
     physics::CalibrationKey key;
-    Real lowDeg, highDeg;
-  } expected[] = {{key2d(), 30, 150}, {physics::CalibrationKey{Dimension::Three, "cubic-spline", 1.3, 5.0}, 30, 150}};
-  for (const auto& [key, lowDeg, highDeg] : expected) {
+    Real radius, lowDeg, highDeg;
+  } expected[] = {{key2d(), 10, 30, 150}, {key2d(), 15, 30, 150}, {key2d(), 20, 30, 150},
+                  {key3d, 8, 40, 150},    {key3d, 10, 30, 150}};
+  for (const physics::CalibrationKey& key : {key2d(), key3d}) {
     const auto& s = cal.strength(key);
     EXPECT_GT(s.strengthFactor, 1.0) << key.describe();  // the discrete force falls short of the continuum
     EXPECT_LT(s.strengthFactor, 1.5) << key.describe();
     EXPECT_LE(s.spread, 0.05) << key.describe();
     EXPECT_GE(cal.wetting(key).size(), 5u) << key.describe();
-    EXPECT_FALSE(cal.wettingResolutions(key).empty()) << key.describe();
-    for (const Real r : cal.wettingResolutions(key)) {
-      EXPECT_NO_THROW((void)cal.wallRatio(key, lowDeg * kPi / 180, r, "/p")) << key.describe() << " R/dx " << r;
-      EXPECT_NO_THROW((void)cal.wallRatio(key, highDeg * kPi / 180, r, "/p")) << key.describe() << " R/dx " << r;
+  }
+  EXPECT_EQ(cal.wettingResolutions(key2d()), (std::vector<Real>{10, 15, 20}));
+  EXPECT_EQ(cal.wettingResolutions(key3d), (std::vector<Real>{8, 10}));
+  for (const auto& [key, radius, lowDeg, highDeg] : expected) {
+    EXPECT_NO_THROW((void)cal.wallRatio(key, lowDeg * kPi / 180, radius, "/p")) << key.describe() << " R/dx " << radius;
+    EXPECT_NO_THROW((void)cal.wallRatio(key, highDeg * kPi / 180, radius, "/p")) << key.describe() << " R/dx " << radius;
+  }
+  // 30° on the 3-D drop of R = 8 dx, and between it and R = 10 dx, is refused with the range.
+  for (const Real radius : {8.0, 9.0}) {
+    try {
+      (void)cal.wallRatio(key3d, 30 * kPi / 180, radius, "/walls/0/contact_angle_deg");
+      ADD_FAILURE() << "no ConfigError at R/dx " << radius;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path(), "/walls/0/contact_angle_deg");
+      EXPECT_NE(std::string(e.what()).find("R/dx = 8"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("got 30"), std::string::npos) << e.what();
     }
   }
 }
