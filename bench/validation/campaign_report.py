@@ -620,7 +620,9 @@ class Report:
         fine = ran_levels[-2:] if len(ran_levels) >= 2 else ran_levels
         md += ["## 4. Dry wall: resolution convergence", "",
                f"Change of β_max between the two finest resolutions (D/Δx = {' and '.join(map(str, fine))}); "
-               f"target below {100 * CONVERGENCE_TOL:.0f} %. All levels are listed.", "",
+               f"target below {100 * CONVERGENCE_TOL:.0f} %. All levels are listed; \"≥\": β was still growing at "
+               "t*_end, so the value is β at t*_end, a lower bound, and a change between lower bounds is "
+               "undetermined (the case needs a longer run).", "",
                "| case | " + " | ".join(f"β_max D/Δx={L}" for L in sorted(self.levels)) + " | change | result |",
                "| --- | " + " | ".join("---" for _ in self.levels) + " | --- | --- |"]
         names = []
@@ -637,7 +639,8 @@ class Report:
             for L in sorted(self.levels):
                 c = vals[L]
                 cells.append("not run" if c is None else "not run" if c.status == "pending" else
-                             f"failed ({c.status})" if not c.ok else f"{c['beta_max']:.3f}")
+                             f"failed ({c.status})" if not c.ok else
+                             f"{'' if c['beta_max_reached'] == 1 else '≥ '}{c['beta_max']:.3f}")
             if len(fine) < 2:
                 v = Verdict("not run", "one level")
             else:
@@ -648,9 +651,15 @@ class Report:
                     v = Verdict("not run" if all("not run" in m for m in miss) else "failed", "", "; ".join(miss))
                 else:
                     ch = b["beta_max"] / a["beta_max"] - 1
-                    res = PASS if abs(ch) < CONVERGENCE_TOL else FAIL
-                    note = "" if res == PASS else f"misses {100 * CONVERGENCE_TOL:.0f} % by {100 * (abs(ch) - CONVERGENCE_TOL):.1f} points"
-                    v = Verdict(res, pct(ch), note)
+                    growing = [str(L) for L in fine if vals[L]["beta_max_reached"] != 1]
+                    if growing:
+                        v = Verdict("undetermined", pct(ch), f"β still growing at t*_end at D/Δx = "
+                                    f"{' and '.join(growing)}: the change compares β at t*_end, not β_max")
+                    else:
+                        res = PASS if abs(ch) < CONVERGENCE_TOL else FAIL
+                        note = "" if res == PASS else \
+                            f"misses {100 * CONVERGENCE_TOL:.0f} % by {100 * (abs(ch) - CONVERGENCE_TOL):.1f} points"
+                        v = Verdict(res, pct(ch), note)
             if not any(c is not None and c.refused for c in vals.values()):
                 per.append((n, v))
             md.append(f"| {n} | " + " | ".join(cells) + f" | {v.measured or '–'} | {v.result}"

@@ -318,6 +318,35 @@ TEST(CampaignReport, PassAndFailAreComputedFromTheTables) {
       << glance << " (the targets table has " << passes << " passes in " << rows << " rows)";
 }
 
+TEST(CampaignReport, ConvergenceJudgesTheTwoFinestLevelsAndLeavesLowerBoundsUndetermined) {
+  const fs::path d = workDir("convergence");
+  // D/dx = 40 and 48: U = 1 m/s the same β_max at both (converged), U = 2 m/s 6 % apart (a
+  // miss), U = 3 m/s within 1 % but still spreading at t*_end at D/dx = 40 (β there is a
+  // lower bound, so the change says nothing about β_max).
+  const auto level = [&](int resolution, double factorU2, int reachedU3) {
+    json cs = json::array({dryCase("dry_U1", 1.0, 1.0, 0.5), dryCase("dry_U2", 2.0, factorU2, 0.5),
+                           dryCase("dry_U3", 3.0, resolution == 40 ? 1.0 : 1.01, 0.5)});
+    cs[2]["beta_max_reached"] = reachedU3;
+    for (auto& c : cs) c["resolution"] = resolution;
+    writeTable(d / ("res" + std::to_string(resolution)), cs);
+  };
+  level(40, 1.0, 0);
+  level(48, 1.06, 1);
+  ASSERT_EQ(report({d / "res40", d / "res48"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const auto t = targets(d / "docs");
+  EXPECT_TRUE(contains(caseLine(md, "## 4.", "dry_U1"), "| +0.0 % | pass |")) << caseLine(md, "## 4.", "dry_U1");
+  EXPECT_TRUE(contains(caseLine(md, "## 4.", "dry_U2"), "| +6.0 % | FAIL (misses 3 % by 3.0 points) |"))
+      << caseLine(md, "## 4.", "dry_U2");
+  const std::string u3 = caseLine(md, "## 4.", "dry_U3");
+  EXPECT_TRUE(contains(u3, "| ≥ ")) << u3;  // the lower bound is marked
+  EXPECT_TRUE(contains(u3, "| +1.0 % | undetermined (β still growing at t*_end at D/Δx = 40")) << u3;
+  std::string note;
+  EXPECT_EQ(resultOf(t, "β_max change D/Δx 40→48", "40/48", &note), "FAIL");
+  EXPECT_TRUE(contains(note, "dry_U2: +6.0 %")) << note;
+  EXPECT_FALSE(contains(note, "dry_U3")) << note;
+}
+
 TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
   // The same water series, but no case splashes and every crown is still rising when the run
   // ends (t*_Hmax = t*_end, as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima
