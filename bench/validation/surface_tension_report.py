@@ -207,8 +207,8 @@ def write_table(strength, wetting):
     cap = read("docs/data/capillarity_2d.csv")
     for dim, table_rows in ((2, cap), (3, read("docs/data/capillarity_3d.csv"))):
         sessile = [r for r in table_rows if r["check"] == "sessile_angle"]
-        # a requested angle with no row at a resolution that has rows: refused (outside the
-        # calibrated range) or not run
+        # a requested angle with no row at a resolution that has rows has not run (a refused
+        # one has a row, value "refused")
         for res in sorted({int(r["r_over_dx"]) for r in sessile}):
             have = {int(r["target"]) for r in sessile if int(r["r_over_dx"]) == res}
             for target in (30, 60, 90, 120, 150):
@@ -218,13 +218,13 @@ def write_table(strength, wetting):
         for r in sessile:
             if not r["value"]:
                 rows.append((f"Sessile drop {dim}-D, requested {r['target']} deg", f"R/dx = {r['r_over_dx']}",
-                             "no row: refused (outside the calibrated range) or not run", "5 deg", "not run"))
+                             "no row: not run", "5 deg", "not run"))
                 continue
             # the start sph_capillarity_report uses: another than the calibration's
             start = 135 if dim == 3 and int(r["target"]) >= 150 else 90
             if r["value"] == "refused":
-                # The tabled curves nearest the drop's resolution; the solver needs both when it
-                # interpolates, so the narrower one is named.
+                # The tabled curve nearest the drop's resolution (between two the solver needs
+                # both; the nearer is named, the solver's message names the one that refused).
                 res = int(r["r_over_dx"])
                 tabled = sorted(WETTING_R_OVER_DX[dim], key=lambda t: abs(t - res))[0]
                 span = calibrated_range(wetting, dim, tabled)
