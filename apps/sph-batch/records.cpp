@@ -193,6 +193,11 @@ std::optional<json> loadRecord(const fs::path& dir, const io::BatchCase& c) {
     // A record of another outcome format measured with other definitions: the case runs
     // again, so that one table never mixes them.
     if (rec.value("format_version", "") != kTableFormatVersion) return std::nullopt;
+    // The hash is the resolved inputs (the name included), not the case's place in the
+    // batch, so a record outlives a reordered batch file; its position and sweep are this
+    // batch's. A stale index would put two cases under one HDF5 group after a reorder.
+    rec["row"]["index"] = c.index;
+    rec["row"]["source"] = c.source;
     return rec;
   } catch (const json::exception&) {
     return std::nullopt;  // unreadable: the case runs again

@@ -269,6 +269,50 @@ TEST(SphBatch, ABadCheckpointIntervalIsRefusedWithTheOption) {
 
 // A record written under another outcome format version measured with other definitions:
 // the case runs again (one table never mixes definitions); the others are kept.
+// Records are keyed by the resolved inputs, not by the case's place in the batch, so
+// reordering the cases reruns nothing; the tables then give each record its new position and
+// sweep (a stale index once put two cases under one HDF5 group and stopped the batch).
+TEST(SphBatch, AReorderedBatchReusesItsRecordsAtTheirNewPositions) {
+  const fs::path d = workDir("reorder");
+  const std::string batch = (kCases / "small_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "out").string() + " --threads 1", d / "first.txt"), 0) << slurp(d / "first.txt");
+  const auto before = table(d / "out" / "outcomes.csv");
+  ASSERT_EQ(before.size(), 4u);
+  ASSERT_EQ(cellOf(before, 2, "case"), "wet_U2");
+  // The same three cases, the sweep's two speeds in two sweeps in the other order.
+  json reordered = json::parse(slurp(kCases / "small_batch.json"));
+  json sweep = reordered["sweeps"][0];
+  reordered["sweeps"] = json::array();
+  for (const double speed : {3.0, 2.0}) {
+    sweep["vary"]["speed"] = json::array({speed});
+    reordered["sweeps"].push_back(sweep);
+  }
+  const fs::path file = d / "reordered.json";
+  std::ofstream(file) << reordered.dump(1);
+  ASSERT_EQ(run(file.string() + " -o " + (d / "out").string() + " --threads 1", d / "second.txt"), 0)
+      << slurp(d / "second.txt");
+  EXPECT_NE(slurp(d / "second.txt").find("0 to run (3 done before)"), std::string::npos) << slurp(d / "second.txt");
+  const auto after = table(d / "out" / "outcomes.csv");
+  ASSERT_EQ(after.size(), 4u);
+  // Row k of the new table is row perm[k] of the old one, at this batch's index and source.
+  const std::size_t perm[] = {0, 1, 3, 2};
+  const std::string source[] = {"", "/cases/0", "/sweeps/0", "/sweeps/1"};
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(cellOf(after, k, "index"), std::to_string(k - 1));
+    EXPECT_EQ(cellOf(after, k, "source"), source[k]);
+    for (std::size_t col = 0; col < after.front().size(); ++col) {
+      const std::string& name = after.front()[col];
+      if (name != "index" && name != "source") {
+        EXPECT_EQ(after[k][col], before[perm[k]][col]) << "row " << k << ", column " << name;
+      }
+    }
+  }
+  const json doc = json::parse(slurp(d / "out" / "outcomes.json"));
+  EXPECT_EQ(doc["cases"][1]["case"], "wet_U3");
+  EXPECT_EQ(doc["cases"][1]["index"], 1);
+  EXPECT_TRUE(fs::exists(d / "out" / "outcomes_series.h5"));
+}
+
 TEST(SphBatch, ARecordOfAnotherOutcomeFormatIsRunAgain) {
   const fs::path d = workDir("format");
   const std::string batch = (kCases / "small_batch.json").string();
