@@ -103,6 +103,44 @@ def roisman(we, re):
     return 0.87 * re ** 0.2 - 0.40 * re ** 0.4 / math.sqrt(we)
 
 
+def theta_trend_verdict(theta_rad, lower_bound, slope, ratio):
+    """(result, note, relation) of the θ-trend target for a least-squares slope of β_max over
+    θ and its ratio to Pasandideh-Fard's (negative) slope. lower_bound[i]: β_max at θ_i is a
+    lower bound (β still growing at t*_end). Raising β at θ_i changes the slope by a multiple of
+    θ_i − mean(θ): more negative below the mean, less negative above. When every bound lies on
+    one side the true slope is bounded on one side, so the true ratio is ≥ (below) or ≤ (above)
+    the measured one (the reference slope is negative); a verdict that bound could overturn is
+    undetermined, one it cannot stands. relation: "≥", "≤", "?" (bounds on both sides) or ""."""
+    theta = np.asarray(theta_rad, float)
+    bounds = np.asarray(lower_bound, bool)
+    lo, hi = 1 / THETA_SIZE_FACTOR, THETA_SIZE_FACTOR
+    if slope >= 0:
+        res, note = FAIL, "β_max does not fall as θ rises"
+    elif lo <= ratio <= hi:
+        res, note = PASS, ""
+    else:
+        res, note = FAIL, f"slope {ratio:.2f}× Pasandideh-Fard's"
+    if not bounds.any():
+        return res, note, ""
+    side = theta[bounds] - theta.mean()
+    side = side[np.abs(side) > 1e-9]  # a bound at the mean angle does not move the slope
+    if side.size == 0:
+        return res, note, ""
+    angles = ", ".join(f"{np.degrees(t):g}" for t in theta[bounds])
+    why = f"β_max at θ = {angles}° is a lower bound"
+    if (side < 0).all():      # the true slope is steeper: the true ratio is at least the measured one
+        stands = res == FAIL and ratio > hi
+        rel = "≥"
+    elif (side > 0).all():    # the true slope is flatter: the true ratio is at most the measured one
+        stands = res == FAIL and (slope >= 0 or ratio < lo)
+        rel = "≤"
+    else:
+        stands, rel = False, "?"
+    if stands:
+        return res, f"{note}; {why}, which can only take the ratio further out", rel
+    return "undetermined", f"{why} (true ratio {rel} {ratio:.2f}); the case needs a longer run", rel
+
+
 def pasandideh(we, re, theta_deg):
     """Pasandideh-Fard et al., Phys. Fluids 8, 650 (1996), theta_a taken as the static angle."""
     th = math.radians(theta_deg)
@@ -570,7 +608,10 @@ class Report:
                "(docs/validation.md §2; range 26.8–167.9° since its low-angle rows settled, θ = 90° at "
                "λ = 0.523): a case of an outcome-format "
                "1.0 table ran with the previous table, in which θ = 90° meant λ = 0.482 (≈ 95° by today's "
-               "measure) and θ = 120° meant λ = 0.22 (≈ 128°), range 39.6–134.8°.", "",
+               "measure) and θ = 120° meant λ = 0.22 (≈ 128°), range 39.6–134.8°. \"≥\": β was still growing "
+               "at t*_end, a lower bound. A lower bound can only raise β_max at its angle, which steepens the "
+               "fitted slope when the angle is below the cases' mean and flattens it above; so the ratio is a "
+               "bound too (≥ or ≤), and a verdict the bound could overturn is undetermined.", "",
                "| D/Δx | θ [°] that ran | β_max | slope SPH [1/rad] | slope P-F [1/rad] | ratio | result |",
                "| --- | --- | --- | --- | --- | --- | --- |"]
         for L in self.levels:
@@ -592,20 +633,16 @@ class Report:
             pf = np.array([pasandideh(c["We"], c["Re"], c["theta_deg"]) for c in ran])
             s_sph, s_pf = np.polyfit(th, b, 1)[0], np.polyfit(th, pf, 1)[0]
             ratio = s_sph / s_pf
-            ok = s_sph < 0 and 1 / THETA_SIZE_FACTOR <= ratio <= THETA_SIZE_FACTOR
-            if ok:
-                res, note = PASS, ""
-            elif s_sph >= 0:
-                res, note = FAIL, "β_max does not fall as θ rises"
-            else:
-                res, note = FAIL, f"slope {ratio:.2f}× Pasandideh-Fard's"
+            bounds = [c["beta_max_reached"] != 1 for c in ran]
+            res, note, rel = theta_trend_verdict(th, bounds, s_sph, ratio)
             if failed and res == PASS:
                 res = "incomplete"
-            v = Verdict(res, f"slope ratio {ratio:.2f}", "; ".join([note] + failed if note else failed))
+            shown = f"{rel} {ratio:.2f}" if rel in ("≥", "≤") else f"{ratio:.2f}"
+            v = Verdict(res, f"slope ratio {shown}", "; ".join([note] + failed if note else failed))
             self.add(name, tol, L, v)
             angles = ", ".join(f"{c['theta_deg']:g}" for c in ran)
-            betas = ", ".join(f"{x:.3f}" for x in b)
-            md.append(f"| {L} | {angles} | {betas} | {s_sph:.3f} | {s_pf:.3f} | {ratio:.2f} | {res}"
+            betas = ", ".join(f"{'≥ ' if lb else ''}{x:.3f}" for x, lb in zip(b, bounds))
+            md.append(f"| {L} | {angles} | {betas} | {s_sph:.3f} | {s_pf:.3f} | {shown} | {res}"
                       f"{' (' + note + ')' if note else ''} |")
         fails = sorted({(c["theta_deg"], c.state()) for c in self.cases if not c.wet and c.state()
                         and c.state() != "not run" and abs(c["theta_deg"] - 90) > 1e-6})

@@ -347,6 +347,60 @@ TEST(CampaignReport, ConvergenceJudgesTheTwoFinestLevelsAndLeavesLowerBoundsUnde
   EXPECT_FALSE(contains(note, "dry_U3")) << note;
 }
 
+// Pasandideh-Fard, Qiao, Chandra & Mostaghimi, Phys. Fluids 8 (1996): β_max at θ.
+double pasandidehMaxSpread(double we, double re, double thetaDeg) {
+  return std::sqrt((we + 12.0) / (3.0 * (1.0 - std::cos(thetaDeg * M_PI / 180.0)) + 4.0 * we / std::sqrt(re)));
+}
+
+TEST(CampaignReport, ThetaTrendBoundsItsSlopeRatioWhenSomeMaximaAreLowerBounds) {
+  const fs::path d = workDir("theta_trend");
+  // Water at 2 m/s, θ = 30-150°, β_max = f × Pasandideh-Fard + c: the least-squares slope is
+  // f × theirs, so the ratio is f. A lower bound at θ = 30° (below the mean angle) can only
+  // steepen the slope (true ratio ≥ f); one at 150° can only flatten it (≤ f).
+  struct Level {
+    int resolution;
+    double f;
+    double boundAt;  // the angle whose β_max is a lower bound; 0: none
+  };
+  const std::vector<Level> levels{{24, 1.5, 0}, {32, 1.5, 150}, {40, 1.5, 30}, {48, 2.5, 30}};
+  std::vector<fs::path> tables;
+  for (const Level& lv : levels) {
+    json cs = json::array();
+    for (const double theta : {30.0, 60.0, 120.0, 150.0}) {
+      json c = dryCase("dry_theta" + std::to_string(int(theta)), 2.0, 1.0, 0.5);
+      c["theta_deg"] = theta;
+      c["resolution"] = lv.resolution;
+      c["beta_max"] = lv.f * pasandidehMaxSpread(c["We"], c["Re"], theta) + 0.5;
+      c["beta_max_reached"] = theta == lv.boundAt ? 0 : 1;
+      cs.push_back(c);
+    }
+    tables.push_back(d / ("res" + std::to_string(lv.resolution)));
+    writeTable(tables.back(), cs);
+  }
+  ASSERT_EQ(report(tables, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const auto t = targets(d / "docs");
+  const std::string name = "θ trend of β_max";
+  std::string note;
+  EXPECT_EQ(resultOf(t, name, "24"), "pass");  // no bound: ratio 1.5 in [1/2, 2]
+  const std::string l24 = caseLine(md, "## 3.", "24");
+  EXPECT_TRUE(contains(l24, "| 1.50 | pass |")) << l24;
+  // 150° a lower bound: the true ratio is ≤ 1.5, and could fall below 1/2.
+  EXPECT_EQ(resultOf(t, name, "32", &note), "undetermined");
+  EXPECT_TRUE(contains(note, "θ = 150° is a lower bound (true ratio ≤ 1.50)")) << note;
+  const std::string l32 = caseLine(md, "## 3.", "32");
+  EXPECT_TRUE(contains(l32, "| ≤ 1.50 | undetermined")) << l32;
+  // 30° a lower bound: the true ratio is ≥ 1.5, and could exceed 2.
+  EXPECT_EQ(resultOf(t, name, "40", &note), "undetermined");
+  EXPECT_TRUE(contains(note, "true ratio ≥ 1.50")) << note;
+  const std::string l40 = caseLine(md, "## 3.", "40");
+  EXPECT_TRUE(contains(l40, "| ≥ ")) << l40;  // the bound's β_max is marked
+  EXPECT_TRUE(contains(l40, "| ≥ 1.50 | undetermined")) << l40;
+  // Ratio 2.5 with the bound at 30°: the true ratio is larger still, so the miss stands.
+  EXPECT_EQ(resultOf(t, name, "48", &note), "FAIL");
+  EXPECT_TRUE(contains(note, "can only take the ratio further out")) << note;
+}
+
 TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
   // The same water series, but no case splashes and every crown is still rising when the run
   // ends (t*_Hmax = t*_end, as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima
