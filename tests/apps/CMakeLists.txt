@@ -25,7 +25,7 @@ add_dependencies(sph_batch_test sph-batch)
 # compute. The report needs python3 with numpy and matplotlib (scripts/install-deps.sh).
 find_program(SPH_PYTHON3 NAMES python3 HINTS /usr/bin
   DOC "Python 3 with numpy and matplotlib for the report scripts in bench/validation")
-sph_add_test(campaign_report_test LABELS integration SOURCES campaign_report_test.cpp LIBS sph::io)
+sph_add_test(campaign_report_test LABELS integration SOURCES campaign_report_test.cpp LIBS sph::io impactmodel::core)
 
 # sph-batch under the sanitizers: Open MPI's MPI_Init and MPI_Finalize leak a few kB in
 # components it dlclose()s, whose frames the default (frame-pointer) unwinder cannot follow.

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "impactmodel/correlations/correlations.hpp"
 #include "sph/simulation/impact_case.hpp"
 
 namespace fs = std::filesystem;
@@ -347,11 +348,6 @@ TEST(CampaignReport, ConvergenceJudgesTheTwoFinestLevelsAndLeavesLowerBoundsUnde
   EXPECT_FALSE(contains(note, "dry_U3")) << note;
 }
 
-// Pasandideh-Fard, Qiao, Chandra & Mostaghimi, Phys. Fluids 8 (1996): β_max at θ.
-double pasandidehMaxSpread(double we, double re, double thetaDeg) {
-  return std::sqrt((we + 12.0) / (3.0 * (1.0 - std::cos(thetaDeg * M_PI / 180.0)) + 4.0 * we / std::sqrt(re)));
-}
-
 TEST(CampaignReport, ThetaTrendBoundsItsSlopeRatioWhenSomeMaximaAreLowerBounds) {
   const fs::path d = workDir("theta_trend");
   // Water at 2 m/s, θ = 30-150°, β_max = f × Pasandideh-Fard + c: the least-squares slope is
@@ -370,7 +366,7 @@ TEST(CampaignReport, ThetaTrendBoundsItsSlopeRatioWhenSomeMaximaAreLowerBounds) 
       json c = dryCase("dry_theta" + std::to_string(int(theta)), 2.0, 1.0, 0.5);
       c["theta_deg"] = theta;
       c["resolution"] = lv.resolution;
-      c["beta_max"] = lv.f * pasandidehMaxSpread(c["We"], c["Re"], theta) + 0.5;
+      c["beta_max"] = lv.f * impactmodel::correlations::betaMaxPasandidehFard1996(c["We"], c["Re"], theta * M_PI / 180.0) + 0.5;
       c["beta_max_reached"] = theta == lv.boundAt ? 0 : 1;
       cs.push_back(c);
     }
