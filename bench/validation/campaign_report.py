@@ -72,6 +72,7 @@ COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
 OKAWA_EXPONENT = 1.8          # §4: N ~ K^1.8 (Okawa et al. 2006), shown, not a tolerance
 CROWN_FORMED_H = 0.1          # outcomes.md: a crown is H_c,max > 0.1 D0
+TEAR_FRAMES = 2               # a fall of beta this many frames after its maximum or sooner ends the spreading
 LEVELS_DEFAULT = (16, 24, 32)  # run_campaign.sh passes all of its levels
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -396,6 +397,34 @@ def early_exponent(c):
     return fit
 
 
+def sheet_tear(c):
+    """How the spreading of a dry-wall drop ended: (t*_tear, relative fall of beta, ended) for
+    the first frame after t*_max at which beta fell faster than any contact line can recede,
+    None when beta only receded at physical speed up to t*_end, or a reason string.
+
+    A receding rim is at most as fast as a free sheet retracting, Taylor-Culick's
+    v = sqrt(2 sigma / (rho h)) (Culick 1960), and the thinnest sheet the particles can hold is
+    one spacing thick, h = dx: beta cannot fall by more than 2 v dt*/U in a frame of dt*. A
+    faster fall means the main body (outcomes.md: the most massive liquid body on the wall)
+    changed: the lamella tore and a ring or the centre holds more mass than the whole sheet
+    did. "ended": the tear came within TEAR_FRAMES frames of the maximum, so beta_max is the
+    spread at which the sheet tore, not where its contact line stopped."""
+    if "t_star" not in c.series or "beta" not in c.series:
+        return "no time series"
+    t, b = c.series["t_star"], c.series["beta"]
+    t_max = c["t_star_max"]
+    if not math.isfinite(t_max):
+        return "no t*_max"
+    if not all(math.isfinite(c[k]) and c[k] > 0 for k in ("sigma", "rho", "dx", "U")):
+        return "no sigma, rho, dx or U"
+    speed = math.sqrt(2 * c["sigma"] / (c["rho"] * c["dx"]))
+    after = [k for k in range(1, len(t)) if t[k] > t_max + 1e-9 and math.isfinite(b[k]) and math.isfinite(b[k - 1])]
+    for rank, k in enumerate(after):
+        if b[k] < b[k - 1] - 2 * speed * (t[k] - t[k - 1]) / c["U"]:
+            return t[k], b[k] / b[k - 1] - 1, rank < TEAR_FRAMES
+    return None
+
+
 def crown_radius(c):
     """(t*, R/D0) of the frames with a crown base (R = D_base/2), from YW_FIT_FROM on."""
     if "D_base" not in c.series:
@@ -703,6 +732,11 @@ class Report:
                         res = PASS if abs(ch) < CONVERGENCE_TOL else FAIL
                         note = "" if res == PASS else \
                             f"misses {100 * CONVERGENCE_TOL:.0f} % by {100 * (abs(ch) - CONVERGENCE_TOL):.1f} points"
+                        tears = [sheet_tear(vals[L]) for L in fine]
+                        if res == FAIL and all(isinstance(x, tuple) and x[2] for x in tears):
+                            note += ("; at both levels the spreading ended with the sheet tearing (t* = " +
+                                     ", ".join(f"{x[0]:.2f} at D/Δx = {L}" for x, L in zip(tears, fine)) +
+                                     "): β_max is the spread at the tear, and the tear moves with resolution")
                         v = Verdict(res, pct(ch), note)
             if not any(c is not None and c.refused for c in vals.values()):
                 per.append((n, v))
@@ -713,6 +747,7 @@ class Report:
         md += ["", "†: run before the wall guard existed (its record counts no guard corrections); such a "
                "run may have lost particles into the wall (docs/validation.md §3, \"Fluid in the wall\").", ""]
         md += self.guard_table(names)
+        md += self.tear_table(names)
         md += ["![convergence](img/campaign_convergence.png)", ""]
         self.plot_convergence()
 
@@ -730,6 +765,35 @@ class Report:
                 c = next((c for c in self.by_level[L] if c.name == n), None)
                 g = math.nan if c is None else c["wall_guard_corrections"]
                 cells.append(f"{int(g)}" if math.isfinite(g) else "–")
+            md.append(f"| {n} | " + " | ".join(cells) + " |")
+        return md + [""]
+
+    def tear_table(self, names):
+        """How the spreading ended, per dry case and level (sheet_tear)."""
+        levels = sorted(self.levels)
+        md = ["How the spreading ended, per dry case and level. The main body is the most massive liquid "
+              "body on the wall (outcomes.md), so when the lamella tears β falls in one frame by more than a "
+              "contact line can recede: a rim retracts at most at Taylor–Culick's speed √(2σ/(ρh)) (Culick "
+              "1960), fastest for the thinnest sheet the particles hold, h = Δx. \"torn\": the first fall "
+              f"faster than that came within {TEAR_FRAMES} frames of the maximum, so β_max is the spread at "
+              "which the sheet tore, not where its contact line stopped (the time and the fall of β in that "
+              "frame are given); \"receded, torn at\": the sheet tore later, after receding; \"receded\": "
+              "no such fall up to t*_end; \"spreading\": β still growing at t*_end.", "",
+              "| case | " + " | ".join(f"D/Δx={L}" for L in levels) + " |",
+              "| --- | " + " | ".join("---" for _ in levels) + " |"]
+        for n in names:
+            cells = []
+            for L in levels:
+                c = next((c for c in self.by_level[L] if c.name == n), None)
+                if c is None or not c.ok:
+                    cells.append("–")
+                    continue
+                if c["beta_max_reached"] != 1:
+                    cells.append("spreading")
+                    continue
+                x = sheet_tear(c)
+                cells.append(x if isinstance(x, str) else "receded" if x is None else
+                             f"torn at t* = {x[0]:.2f} ({pct(x[1])})" if x[2] else f"receded, torn at t* = {x[0]:.2f}")
             md.append(f"| {n} | " + " | ".join(cells) + " |")
         return md + [""]
 

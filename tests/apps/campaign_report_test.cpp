@@ -348,6 +348,47 @@ TEST(CampaignReport, ConvergenceJudgesTheTwoFinestLevelsAndLeavesLowerBoundsUnde
   EXPECT_FALSE(contains(note, "dry_U3")) << note;
 }
 
+TEST(CampaignReport, ConvergenceSaysWhenTheSpreadingEndedWithTheSheetTearing) {
+  const fs::path d = workDir("sheet_tear");
+  // β rises linearly to its maximum at t* = 1.5. dry_U1 then stays there (it never recedes
+  // faster than a contact line can); dry_U2 tears: β falls to 0.4 β_max in the next frame at
+  // D/dx = 40, one slow frame later at 48 (both falls are 60 %; β_max is 6 % apart, a miss); dry_U3 recedes
+  // by 1 % a frame, well below Taylor-Culick's bound for a sheet one spacing thick, and tears
+  // at t* = 2.05, eleven frames after its maximum.
+  const auto shaped = [](json c, int resolution, int tearFrame, int slowFrames) {
+    const double bmax = c["beta_max"].get<double>();
+    c["resolution"] = resolution;
+    c["dx"] = c["D0"].get<double>() / resolution;
+    c["t_star_max"] = 1.5;
+    json& beta = c["time_series"]["beta"];
+    for (int k = 0; k < static_cast<int>(beta.size()); ++k) {
+      const double slow = bmax * (1.0 - 0.01 * std::clamp(k - 30, 0, slowFrames));
+      beta[k] = k <= 30 ? bmax * 0.05 * k / 1.5 : tearFrame > 0 && k >= tearFrame ? 0.4 * slow : slow;
+    }
+    return c;
+  };
+  for (const int resolution : {40, 48}) {
+    const int u2Tear = resolution == 40 ? 31 : 32;
+    json cs = json::array({shaped(dryCase("dry_U1", 1.0, 1.0, 0.5), resolution, 0, 0),
+                           shaped(dryCase("dry_U2", 2.0, resolution == 40 ? 1.0 : 1.06, 0.5), resolution, u2Tear,
+                                  u2Tear - 31),
+                           shaped(dryCase("dry_U3", 3.0, 1.0, 0.5), resolution, 41, 10)});
+    writeTable(d / ("res" + std::to_string(resolution)), cs);
+  }
+  ASSERT_EQ(report({d / "res40", d / "res48"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const std::string table = md.substr(md.find("How the spreading ended"));
+  const auto row = [&](const std::string& name) { return caseLine(table, "| case |", name); };
+  EXPECT_TRUE(contains(row("dry_U1"), "| receded | receded |")) << row("dry_U1");
+  EXPECT_TRUE(contains(row("dry_U2"), "| torn at t* = 1.55 (-60.0 %) | torn at t* = 1.60 (-60.0 %) |")) << row("dry_U2");
+  EXPECT_TRUE(contains(row("dry_U3"), "| receded, torn at t* = 2.05 | receded, torn at t* = 2.05 |")) << row("dry_U3");
+  std::string note;
+  EXPECT_EQ(resultOf(targets(d / "docs"), "β_max change D/Δx 40→48", "40/48", &note), "FAIL");
+  EXPECT_TRUE(contains(note, "at both levels the spreading ended with the sheet tearing (t* = 1.55 at D/Δx = 40, "
+                             "1.60 at D/Δx = 48)"))
+      << note;
+}
+
 TEST(CampaignReport, ThetaTrendBoundsItsSlopeRatioWhenSomeMaximaAreLowerBounds) {
   const fs::path d = workDir("theta_trend");
   // Water at 2 m/s, θ = 30-150°, β_max = f × Pasandideh-Fard + c: the least-squares slope is
