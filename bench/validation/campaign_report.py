@@ -744,8 +744,10 @@ class Report:
                       f"{' (' + v.note + ')' if v.note else ''} |")
         self.add(f"β_max change D/Δx {fine[0]}→{fine[-1]} (dry cases)", f"< {100 * CONVERGENCE_TOL:.0f} %",
                  "/".join(map(str, fine)), combine(per) if per else Verdict("not run", "no case"))
-        md += ["", "†: run before the wall guard existed (its record counts no guard corrections); such a "
-               "run may have lost particles into the wall (docs/validation.md §3, \"Fluid in the wall\").", ""]
+        md.append("")
+        if any(c.before_guard for c in self.cases if not c.wet):
+            md += ["†: run before the wall guard existed (its record counts no guard corrections); such a "
+                   "run may have lost particles into the wall (docs/validation.md §3, \"Fluid in the wall\").", ""]
         md += self.guard_table(names)
         md += self.tear_table(names)
         md += ["![convergence](img/campaign_convergence.png)", ""]

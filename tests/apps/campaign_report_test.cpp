@@ -342,6 +342,9 @@ TEST(CampaignReport, ConvergenceJudgesTheTwoFinestLevelsAndLeavesLowerBoundsUnde
   const std::string u3 = caseLine(md, "## 4.", "dry_U3");
   EXPECT_TRUE(contains(u3, "| ≥ ")) << u3;  // the lower bound is marked
   EXPECT_TRUE(contains(u3, "| +1.0 % | undetermined (β still growing at t*_end at D/Δx = 40")) << u3;
+  // The fixture's records have no wall_guard_corrections column: made before the guard.
+  EXPECT_TRUE(contains(caseLine(md, "## 4.", "dry_U1"), " † |")) << caseLine(md, "## 4.", "dry_U1");
+  EXPECT_TRUE(contains(md, "†: run before the wall guard existed"));
   std::string note;
   EXPECT_EQ(resultOf(t, "β_max change D/Δx 40→48", "40/48", &note), "FAIL");
   EXPECT_TRUE(contains(note, "dry_U2: +6.0 %")) << note;
@@ -360,6 +363,7 @@ TEST(CampaignReport, ConvergenceSaysWhenTheSpreadingEndedWithTheSheetTearing) {
     c["resolution"] = resolution;
     c["dx"] = c["D0"].get<double>() / resolution;
     c["t_star_max"] = 1.5;
+    c["wall_guard_corrections"] = 0;  // run with the wall guard: no † on the page
     json& beta = c["time_series"]["beta"];
     for (int k = 0; k < static_cast<int>(beta.size()); ++k) {
       const double slow = bmax * (1.0 - 0.01 * std::clamp(k - 30, 0, slowFrames));
@@ -377,6 +381,9 @@ TEST(CampaignReport, ConvergenceSaysWhenTheSpreadingEndedWithTheSheetTearing) {
   }
   ASSERT_EQ(report({d / "res40", d / "res48"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  // Every record counts its guard corrections: no row marked, no footnote.
+  EXPECT_FALSE(contains(caseLine(md, "## 4.", "dry_U1"), "†")) << caseLine(md, "## 4.", "dry_U1");
+  EXPECT_FALSE(contains(md, "†: run before the wall guard existed"));
   const std::string table = md.substr(md.find("How the spreading ended"));
   const auto row = [&](const std::string& name) { return caseLine(table, "| case |", name); };
   EXPECT_TRUE(contains(row("dry_U1"), "| receded | receded |")) << row("dry_U1");
