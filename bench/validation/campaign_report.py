@@ -753,51 +753,46 @@ class Report:
         md += ["![convergence](img/campaign_convergence.png)", ""]
         self.plot_convergence()
 
-    def guard_table(self, names):
-        """How often the wall guard put a fluid particle back out of the wall, per dry case and
-        level (particle-steps; "–": run before the guard)."""
+    def case_level_table(self, intro, names, cell):
+        """A table of one cell per case (rows, `names`) and level (columns): cell(c) for the
+        level's case of that name, None when the level has none."""
         levels = sorted(self.levels)
-        md = ["Wall-guard corrections per dry case (a particle put back out of the wall in one step counts "
-              "once; \"–\": run before the guard, or not run):", "",
-              "| case | " + " | ".join(f"D/Δx={L}" for L in levels) + " |",
+        md = [intro, "", "| case | " + " | ".join(f"D/Δx={L}" for L in levels) + " |",
               "| --- | " + " | ".join("---" for _ in levels) + " |"]
         for n in names:
-            cells = []
-            for L in levels:
-                c = next((c for c in self.by_level[L] if c.name == n), None)
-                g = math.nan if c is None else c["wall_guard_corrections"]
-                cells.append(f"{int(g)}" if math.isfinite(g) else "–")
+            cells = [cell(next((c for c in self.by_level[L] if c.name == n), None)) for L in levels]
             md.append(f"| {n} | " + " | ".join(cells) + " |")
         return md + [""]
 
+    def guard_table(self, names):
+        """How often the wall guard put a fluid particle back out of the wall, per dry case and
+        level (particle-steps; "–": run before the guard)."""
+        def cell(c):
+            g = math.nan if c is None else c["wall_guard_corrections"]
+            return f"{int(g)}" if math.isfinite(g) else "–"
+        return self.case_level_table(
+            "Wall-guard corrections per dry case (a particle put back out of the wall in one step counts "
+            "once; \"–\": run before the guard, or not run):", names, cell)
+
     def tear_table(self, names):
         """How the spreading ended, per dry case and level (sheet_tear)."""
-        levels = sorted(self.levels)
-        md = ["How the spreading ended, per dry case and level. The main body is the most massive liquid "
-              "body on the wall (outcomes.md), so when the lamella tears β falls in one frame by more than a "
-              "contact line can recede: a rim retracts at most at Taylor–Culick's speed √(2σ/(ρh)) (Culick "
-              "1960), fastest for the thinnest sheet the particles hold, h = Δx. \"torn\": the first fall "
-              f"faster than that came within {TEAR_FRAMES} frames of the maximum, so β_max is the spread at "
-              "which the sheet tore, not where its contact line stopped (the time and the fall of β in that "
-              "frame are given); \"receded, torn at\": the sheet tore later, after receding; \"receded\": "
-              "no such fall up to t*_end; \"spreading\": β still growing at t*_end.", "",
-              "| case | " + " | ".join(f"D/Δx={L}" for L in levels) + " |",
-              "| --- | " + " | ".join("---" for _ in levels) + " |"]
-        for n in names:
-            cells = []
-            for L in levels:
-                c = next((c for c in self.by_level[L] if c.name == n), None)
-                if c is None or not c.ok:
-                    cells.append("–")
-                    continue
-                if c["beta_max_reached"] != 1:
-                    cells.append("spreading")
-                    continue
-                x = sheet_tear(c)
-                cells.append(x if isinstance(x, str) else "receded" if x is None else
-                             f"torn at t* = {x[0]:.2f} ({pct(x[1])})" if x[2] else f"receded, torn at t* = {x[0]:.2f}")
-            md.append(f"| {n} | " + " | ".join(cells) + " |")
-        return md + [""]
+        def cell(c):
+            if c is None or not c.ok:
+                return "–"
+            if c["beta_max_reached"] != 1:
+                return "spreading"
+            x = sheet_tear(c)
+            return (x if isinstance(x, str) else "receded" if x is None else
+                    f"torn at t* = {x[0]:.2f} ({pct(x[1])})" if x[2] else f"receded, torn at t* = {x[0]:.2f}")
+        return self.case_level_table(
+            "How the spreading ended, per dry case and level. The main body is the most massive liquid "
+            "body on the wall (outcomes.md), so when the lamella tears β falls in one frame by more than a "
+            "contact line can recede: a rim retracts at most at Taylor–Culick's speed √(2σ/(ρh)) (Culick "
+            "1960), fastest for the thinnest sheet the particles hold, h = Δx. \"torn\": the first fall "
+            f"faster than that came within {TEAR_FRAMES} frames of the maximum, so β_max is the spread at "
+            "which the sheet tore, not where its contact line stopped (the time and the fall of β in that "
+            "frame are given); \"receded, torn at\": the sheet tore later, after receding; \"receded\": "
+            "no such fall up to t*_end; \"spreading\": β still growing at t*_end.", names, cell)
 
     # -- §4 wet wall --------------------------------------------------------------------------
     def crown_radius(self):
