@@ -1091,13 +1091,14 @@ class Report:
         md = self.md
         pairs = [(c, self.partner(c)) for _, rows in self.studies for c in rows if c.ok and c.wet]
         pairs = [(c, o) for c, o in pairs if o is not None]
-        md += ["### Run length: a level case run past its t*_end", ""]
+        md += ["### Run length: a level case and the same case run to another t*_end", ""]
         if not pairs:
             md += ["No run-length study has run (bench/validation/campaign/runlength_res24.json; "
                    "`build/release/apps/sph-batch bench/validation/campaign/runlength_res24.json -o "
                    "bench/validation/campaign/results/runlength_res24 --threads 2`).", ""]
             return
-        md += ["A wet case of a level table repeated with a longer run (the study's batch file: the same inputs but "
+        md += ["A wet case of a level table and the same case in a run-length study with another t*_end (the "
+               "study's batch file: the same inputs but "
                "t*_end, so the lateral domain grows with the Yarin–Weiss radius at t*_end). Columns: the crown's "
                "maximum and its time; the first frame that counted a secondary droplet; the droplets left at the end; "
                "the splashed mass; the largest difference of H_c/D0 between the two runs over the frames both have "
