@@ -67,6 +67,7 @@ YW_EXPONENT_TOL = 0.05
 YW_PREFACTOR_TOL = 0.15       # ... and prefactor within 15 %
 YW_FIT_FROM = 0.2             # crown-base frames used from t* = 0.2 (past the first contact)
 YW_MIN_FRAMES = 4
+YW_WINDOWS = ((0.2, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.5), (4.5, 6.0))  # local exponents, §5 (shown)
 YW_JUMP = 2.0                 # a step of R above twice the largest before it ends the fit (see crown_radius)
 COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
@@ -472,6 +473,22 @@ def yarin_weiss_fit(c):
                 t0_at_edge=abs(t0 - (t[0] - 2.0)) < 1e-9)
 
 
+def windowed_exponents(fit):
+    """The local exponent of the crown radius in each of YW_WINDOWS: the slope of log R against
+    log t* over the window's frames, t* counted from the first contact. One n for the whole run
+    can hide a base that follows t^1/2 early and lags later; this shows when it changes. The
+    origin is the contact, not the whole-run fit's t0*: a single power law forced through a
+    base that slows moves its t0* towards the first frame, and a window's slope near t0* is
+    then set by t0* rather than by R. None where the window holds fewer than three frames of
+    the fit."""
+    t, r = fit["t"], fit["r"]
+    out = []
+    for lo, hi in YW_WINDOWS:
+        sel = (t >= lo - 1e-9) & (t <= hi + 1e-9)
+        out.append(float(np.polyfit(np.log(t[sel]), np.log(r[sel]), 1)[0]) if sel.sum() >= 3 else None)
+    return out
+
+
 # ---------------------------------------------------------------------------------------------
 class Report:
     def __init__(self, folders, levels, out, impact_bin=None, models=None, studies=()):
@@ -852,8 +869,25 @@ class Report:
             self.add("crown radius prefactor vs Yarin–Weiss (2/(3δ))^¼", f"±{100 * YW_PREFACTOR_TOL:.0f} %", L,
                      nr or combine(per_c))
         md += self.without_outcome_lines(without_outcome)
+        md += self.windowed_exponent_table()
         md += ["", "![crown radius](img/campaign_crown_radius.png)", ""]
         self.plot_crown_radius()
+
+    def windowed_exponent_table(self):
+        """The local exponents (windowed_exponents) of every fitted case: shown, not judged."""
+        if not self.yw:
+            return []
+        heads = [f"{lo:g}–{hi:g}" for lo, hi in YW_WINDOWS]
+        out = ["", "How the exponent changes with time: the local exponent d ln R / d ln t* in windows of t* "
+               "(t* from the first contact; each window's frames of the fit above fitted alone, at least 3; "
+               "\"–\": fewer). A base that follows Yarin–Weiss's ½ early and falls behind it later shows as "
+               "exponents that fall from window to window. Shown, not judged.", "",
+               "| case | D/Δx | " + " | ".join(f"n over t* {h}" for h in heads) + " |",
+               "| --- | --- | " + " | ".join("---" for _ in heads) + " |"]
+        for (L, name), (c, fit) in self.yw.items():
+            out.append(f"| {name} | {L} | " + " | ".join("–" if n is None else f"{n:.2f}"
+                                                        for n in windowed_exponents(fit)) + " |")
+        return out
 
     @staticmethod
     def without_outcome_lines(cases):
@@ -1379,7 +1413,7 @@ class Report:
             fits = [(c, f) for (l2, _), (c, f) in self.yw.items() if l2 == L]
             for c, f in fits:
                 line, = ax.loglog(f["t"] - f["t0_half"], f["r"], "o", ms=3, label=f"{c.name}")
-                x = np.linspace(0.05, 4, 20)
+                x = np.linspace(0.05, max(4.0, float(f["t"][-1] - f["t0_half"])), 20)
                 ax.loglog(x, yarin_weiss(c["delta"]) * np.sqrt(x), "-", color=line.get_color(), lw=0.6)
             if not fits:
                 self.empty(ax)

@@ -470,6 +470,36 @@ TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermi
       << md;
 }
 
+TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
+  // One crown run to t*_end = 6 whose base follows R = C_YW t*^½ up to t* = 2 and R ∝ t*^¼
+  // after it (continuous at t* = 2), as the campaign's D/dx = 24 crowns lag Yarin–Weiss late.
+  // The whole-run exponent misses ½; the windowed table must give 0.50 in the windows up to
+  // t* = 2 and 0.25 in those after, from the frames alone.
+  const fs::path d = workDir("lagging_base");
+  json c = wetCase("wet_water_lag", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+  const double d0 = c["D0"].get<double>(), cyw = sph::yarinWeissCoefficient(0.1);
+  json ts{{"t_star", json::array()}, {"beta", json::array()}, {"D_base", json::array()}};
+  for (int i = 0; i <= 60; ++i) {
+    const double t = 0.1 * i;
+    const double r = t <= 2.0 ? cyw * std::sqrt(t) : cyw * std::sqrt(2.0) * std::pow(t / 2.0, 0.25);
+    ts["t_star"].push_back(t);
+    ts["beta"].push_back(8.0);
+    ts["D_base"].push_back(t > 0 ? json(2.0 * r * d0) : json(nullptr));
+  }
+  c["time_series"] = ts;
+  c["t_star_end"] = 6.0;
+  writeTable(d / "res16", json::array({c}));
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const std::string section = md.substr(md.find("## 5."), md.find("## 6.") - md.find("## 5."));
+  const auto table = section.find("How the exponent changes with time");
+  ASSERT_NE(table, std::string::npos) << section;
+  EXPECT_TRUE(contains(section.substr(table), "| wet_water_lag | 16 | 0.50 | 0.50 | 0.25 | 0.25 | 0.25 |"))
+      << section.substr(table);
+  std::string note;
+  EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "FAIL") << note;
+}
+
 TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheShorterRun) {
   // Two crowns of a level table (t*_end = 3, still rising at the end) repeated to t*_end = 6
   // in a study folder, both above Cossali's K_c: in one the crown peaks at t* = 4.5 and a
