@@ -120,16 +120,24 @@ def hold_out(cases):
     return sorted(held, key=key), order
 
 
+def brackets_wet_threshold(cases):
+    """Whether the wet rows hold a case that splashed and one that did not: the least a fit
+    needs to place a wet splash threshold between them."""
+    wet = [c for c in cases if c.wet]
+    return any(c["regime"] == "splash" for c in wet) and any(c["regime"] != "splash" for c in wet)
+
+
 def choose_level(report):
     """(level, usable cases): the finest level with >= MIN_FIT_ROWS usable rows, else the level
     with the most usable rows (the finer on a tie); (None, []) when no level has any. Once any
-    level has wet rows, a level without them is passed over: a fit on dry rows alone cannot fit
-    the wet threshold (it keeps Cossali's), so a finer level whose wet cases have not run yet
-    does not replace a coarser fit of both walls."""
+    level's wet rows bracket the splash threshold (brackets_wet_threshold), a level whose wet
+    rows do not is passed over: a fit without a wet splash and a wet non-splash cannot place
+    the wet threshold (it keeps Cossali's), so a finer level whose wet cases have not run yet,
+    or have only begun, does not replace a coarser fit of both walls."""
     counts = {L: [c for c in report.by_level[L] if usable(c)] for L in report.levels}
-    any_wet = any(c.wet for cs in counts.values() for c in cs)
+    any_bracket = any(brackets_wet_threshold(cs) for cs in counts.values())
     rich = [L for L, cs in counts.items()
-            if len(cs) >= MIN_FIT_ROWS and (not any_wet or any(c.wet for c in cs))]
+            if len(cs) >= MIN_FIT_ROWS and (not any_bracket or brackets_wet_threshold(cs))]
     if rich:
         L = max(rich)
     else:

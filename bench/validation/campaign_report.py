@@ -68,6 +68,7 @@ YW_PREFACTOR_TOL = 0.15       # ... and prefactor within 15 %
 YW_FIT_FROM = 0.2             # crown-base frames used from t* = 0.2 (past the first contact)
 YW_MIN_FRAMES = 4
 YW_WINDOWS = ((0.2, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.5), (4.5, 6.0))  # local exponents, §5 (shown)
+YW_FALL_DX = 0.5              # a fall of R by more than half a particle spacing ends the fit (see crown_radius)
 YW_JUMP = 2.0                 # a step of R above twice the largest before it ends the fit (see crown_radius)
 COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
@@ -436,11 +437,15 @@ def crown_radius(c):
     # The crown base only grows. The first frame where R falls, or jumps by more than
     # YW_JUMP times the largest step before it, ends the fit: the "outermost r in the film
     # band" has then moved off the crown (a splashed droplet that landed on the film further
-    # out, or a wave at the domain's edge).
+    # out, or a wave at the domain's edge). R is the position of one particle, so it moves in
+    # steps of the lattice and jitters by a small part of a spacing from frame to frame (at
+    # D/dx = 32 by 0.02 dx as the base creeps): a fall counts only beyond YW_FALL_DX spacings.
+    dx = c["dx"] / c["D0"]
+    dx = dx if np.isfinite(dx) else 0.0
     end, biggest = len(r), 0.0
     for k in range(1, len(r)):
         step = r[k] - r[k - 1]
-        if step < 0 or (biggest > 0 and step > YW_JUMP * biggest):
+        if step < -YW_FALL_DX * dx or (biggest > 0 and step > YW_JUMP * biggest):
             end = k
             break
         biggest = max(biggest, step)

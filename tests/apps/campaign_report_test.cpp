@@ -474,21 +474,31 @@ TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   // One crown run to t*_end = 6 whose base follows R = C_YW t*^½ up to t* = 2 and R ∝ t*^¼
   // after it (continuous at t* = 2), as the campaign's D/dx = 24 crowns lag Yarin–Weiss late.
   // The whole-run exponent misses ½; the windowed table must give 0.50 in the windows up to
-  // t* = 2 and 0.25 in those after, from the frames alone.
+  // t* = 2 and 0.25 in those after, from the frames alone. R is one particle's position, so at
+  // t* = 4.2 it steps back by 2 % of a spacing (lattice jitter, as at D/dx = 32): the fit must
+  // run on through it to t*_end, while a fall by a spacing would end it.
   const fs::path d = workDir("lagging_base");
-  json c = wetCase("wet_water_lag", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
-  const double d0 = c["D0"].get<double>(), cyw = sph::yarinWeissCoefficient(0.1);
-  json ts{{"t_star", json::array()}, {"beta", json::array()}, {"D_base", json::array()}};
-  for (int i = 0; i <= 60; ++i) {
-    const double t = 0.1 * i;
-    const double r = t <= 2.0 ? cyw * std::sqrt(t) : cyw * std::sqrt(2.0) * std::pow(t / 2.0, 0.25);
-    ts["t_star"].push_back(t);
-    ts["beta"].push_back(8.0);
-    ts["D_base"].push_back(t > 0 ? json(2.0 * r * d0) : json(nullptr));
-  }
-  c["time_series"] = ts;
-  c["t_star_end"] = 6.0;
-  writeTable(d / "res16", json::array({c}));
+  const auto lagging = [](const std::string& name, double fallInSpacings) {
+    json c = wetCase(name, "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+    const double d0 = c["D0"].get<double>(), cyw = sph::yarinWeissCoefficient(0.1);
+    const double dx = d0 / 32.0;
+    c["dx"] = dx;
+    json ts{{"t_star", json::array()}, {"beta", json::array()}, {"D_base", json::array()}};
+    double previous = 0.0;
+    for (int i = 0; i <= 60; ++i) {
+      const double t = 0.1 * i;
+      double r = t <= 2.0 ? cyw * std::sqrt(t) : cyw * std::sqrt(2.0) * std::pow(t / 2.0, 0.25);
+      if (i == 42) r = previous - fallInSpacings * dx / d0;
+      previous = r;
+      ts["t_star"].push_back(t);
+      ts["beta"].push_back(8.0);
+      ts["D_base"].push_back(t > 0 ? json(2.0 * r * d0) : json(nullptr));
+    }
+    c["time_series"] = ts;
+    c["t_star_end"] = 6.0;
+    return c;
+  };
+  writeTable(d / "res16", json::array({lagging("wet_water_lag", 0.02), lagging("wet_water_recedes", 1.0)}));
   ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   const std::string section = md.substr(md.find("## 5."), md.find("## 6.") - md.find("## 5."));
@@ -496,6 +506,9 @@ TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   ASSERT_NE(table, std::string::npos) << section;
   EXPECT_TRUE(contains(section.substr(table), "| wet_water_lag | 16 | 0.50 | 0.50 | 0.25 | 0.25 | 0.25 |"))
       << section.substr(table);
+  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_lag"), "| 59 (0.20–6.00) |")) << caseLine(md, "## 5.", "wet_water_lag");
+  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_recedes"), "| 40 (0.20–4.10; R jumps at 4.20) |"))
+      << caseLine(md, "## 5.", "wet_water_recedes");
   std::string note;
   EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "FAIL") << note;
 }
@@ -631,15 +644,19 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
   pending["status"] = "pending";
   cases.push_back(pending);
   writeTable(d / "res16", cases);
-  // A finer level whose wet cases have not run: 10 dry rows only. A fit on it could not fit the
-  // wet threshold, so the model must still be fitted on D/dx = 16, which has both walls.
+  // A finer level whose wet cases have only begun: 10 dry rows and one wet crown, no wet splash
+  // (as D/dx = 32 after its first wet case). A fit on it could not place the wet threshold, so
+  // the model must still be fitted on D/dx = 16, whose wet rows splash and do not.
   json finer = json::array();
   for (const auto& c : cases) {
     if (c["status"] == "ok" && c["h_f"].get<double>() == 0.0) finer.push_back(c);
   }
   for (double u : {1.5, 2.5}) finer.push_back(dry("dry_U" + std::to_string(u), u, 1.0, "splash"));
+  json firstWet = wetCase("wet_water_We200", "water", 998, 1.0e-3, 0.0728, 200.0, 2400);
+  firstWet["N_s"] = firstWet["N_s_counted"];
+  finer.push_back(firstWet);
   for (auto& c : finer) c["resolution"] = 24;
-  ASSERT_EQ(finer.size(), 10u);
+  ASSERT_EQ(finer.size(), 11u);
   writeTable(d / "res24", finer);
   ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
