@@ -889,7 +889,7 @@ class Report:
                "exponents that fall from window to window. Shown, not judged.", "",
                "| case | D/Δx | " + " | ".join(f"n over t* {h}" for h in heads) + " |",
                "| --- | --- | " + " | ".join("---" for _ in heads) + " |"]
-        for (L, name), (c, fit) in self.yw.items():
+        for (L, name), (_, fit) in self.yw.items():
             out.append(f"| {name} | {L} | " + " | ".join("–" if n is None else f"{n:.2f}"
                                                         for n in windowed_exponents(fit)) + " |")
         return out
