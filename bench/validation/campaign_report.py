@@ -428,7 +428,8 @@ def sheet_tear(c):
 
 
 def crown_radius(c):
-    """(t*, R/D0) of the frames with a crown base (R = D_base/2), from YW_FIT_FROM on."""
+    """(t*, R/D0, cut) of the frames with a crown base (R = D_base/2), from YW_FIT_FROM on; cut
+    is (t*, "falls" or "jumps") of the frame that ended the fit, None when none did."""
     if "D_base" not in c.series:
         return None
     t, r = c.series["t_star"], c.series["D_base"] / (2 * c["D0"])
@@ -442,14 +443,15 @@ def crown_radius(c):
     # D/dx = 32 by 0.02 dx as the base creeps): a fall counts only beyond YW_FALL_DX spacings.
     dx = c["dx"] / c["D0"]
     dx = dx if np.isfinite(dx) else 0.0
-    end, biggest = len(r), 0.0
+    end, biggest, how = len(r), 0.0, None
     for k in range(1, len(r)):
         step = r[k] - r[k - 1]
-        if step < -YW_FALL_DX * dx or (biggest > 0 and step > YW_JUMP * biggest):
+        how = "falls" if step < -YW_FALL_DX * dx else "jumps" if biggest > 0 and step > YW_JUMP * biggest else None
+        if how:
             end = k
             break
         biggest = max(biggest, step)
-    return t[:end], r[:end], (t[end] if end < len(t) else None)
+    return t[:end], r[:end], ((t[end], how) if end < len(t) else None)
 
 
 def yarin_weiss_fit(c):
@@ -864,7 +866,7 @@ class Report:
                 per_n.append((c.name, Verdict(rn, f"n = {fit['n']:.3f}", nn)))
                 per_c.append((c.name, Verdict(rc, pct(dev), nc)))
                 window = f"{fit['frames']} ({fit['t'][0]:.2f}–{fit['t'][-1]:.2f}" + \
-                    (f"; R jumps at {fit['cut']:.2f})" if fit["cut"] is not None else ")")
+                    (f"; R {fit['cut'][1]} at {fit['cut'][0]:.2f})" if fit["cut"] is not None else ")")
                 t0s = f"{fit['t0']:.3f}" + (" (scan edge)" if fit["t0_at_edge"] else "")
                 md.append(f"| {c.name} | {L} | {c['delta']:.3f} | {window} | {fit['n']:.3f} | {t0s} "
                           f"| {fit['C']:.3f} | {cyw:.3f} | {pct(dev)} | {rn}{' (' + nn + ')' if nn else ''} "
@@ -1228,10 +1230,10 @@ class Report:
                              "campaign_run_length.png")
 
     def after_crown_window(self, L, c):
-        """H_c,max came after the crown-base series jumped (section 5's fit window ended)."""
+        """H_c,max came after the crown-base series fell or jumped (section 5's fit window ended)."""
         fit = self.yw.get((L, c.name))
         cut = fit[1]["cut"] if fit else None
-        return cut is not None and c["t_star_H_max"] >= cut - 1e-9
+        return cut is not None and c["t_star_H_max"] >= cut[0] - 1e-9
 
     def secondary(self):
         md = self.md

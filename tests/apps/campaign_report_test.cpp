@@ -507,7 +507,7 @@ TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   EXPECT_TRUE(contains(section.substr(table), "| wet_water_lag | 16 | 0.50 | 0.50 | 0.25 | 0.25 | 0.25 |"))
       << section.substr(table);
   EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_lag"), "| 59 (0.20–6.00) |")) << caseLine(md, "## 5.", "wet_water_lag");
-  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_recedes"), "| 40 (0.20–4.10; R jumps at 4.20) |"))
+  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_recedes"), "| 40 (0.20–4.10; R falls at 4.20) |"))
       << caseLine(md, "## 5.", "wet_water_recedes");
   std::string note;
   EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "FAIL") << note;
