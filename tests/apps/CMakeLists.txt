@@ -32,8 +32,18 @@ sph_add_test(campaign_report_test LABELS integration SOURCES campaign_report_tes
 # With the full unwinder every such stack passes through an Open MPI library, so
 # cmake/lsan_mpi.supp suppresses exactly those and LeakSanitizer stays on for the rest of the
 # program. The tests that start sph-batch put this in front of its command line.
+#
+# intercept_tls_get_addr=0: the sanitizer runtime of GCC 12 (Debian 12) guesses that a dynamic
+# TLS block carries glibc 2.19's header whenever its start is 16 bytes past a page boundary,
+# and reads a size from the two words before it. glibc >= 2.25 has no such header. In
+# sph-batch the block of libOpenCL (which hwloc's OpenCL plugin dlopen()s in MPI_Init) lands
+# there, LeakSanitizer takes it to span 0x3b70-0x400004c72 and its tracer dies on signal 11
+# at every exit (google/sanitizers #1322; with HWLOC_COMPONENTS=-opencl it does not).
+# Without the interceptor LeakSanitizer stops scanning dynamic TLS blocks as roots: that can
+# only add leak reports, never hide one, and static TLS (HDF5's error stack, libgomp's state)
+# is still scanned.
 if(SPH_ENABLE_SANITIZERS)
-  set(sph_sanitizer_env "ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan_mpi.supp:print_suppressions=0 ")
+  set(sph_sanitizer_env "ASAN_OPTIONS=fast_unwind_on_malloc=0:intercept_tls_get_addr=0 LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan_mpi.supp:print_suppressions=0 ")
 else()
   set(sph_sanitizer_env "")
 endif()
