@@ -127,17 +127,30 @@ def brackets_wet_threshold(cases):
     return any(c["regime"] == "splash" for c in wet) and any(c["regime"] != "splash" for c in wet)
 
 
+def holds_out_a_wet_case(cases):
+    """Whether hold_out() takes a wet case from these rows: it never takes a group's last case,
+    so a level whose wet splash and wet non-splash are one case each keeps both for the fit
+    and has no held-out error on the wet wall."""
+    return any(c.wet for c in hold_out(cases)[0])
+
+
 def choose_level(report):
     """(level, usable cases): the finest level with >= MIN_FIT_ROWS usable rows, else the level
-    with the most usable rows (the finer on a tie); (None, []) when no level has any. Once any
-    level's wet rows bracket the splash threshold (brackets_wet_threshold), a level whose wet
-    rows do not is passed over: a fit without a wet splash and a wet non-splash cannot place
-    the wet threshold (it keeps Cossali's), so a finer level whose wet cases have not run yet,
-    or have only begun, does not replace a coarser fit of both walls."""
+    with the most usable rows (the finer on a tie); (None, []) when no level has any. Levels
+    are first sifted by the wet wall, by the strictest of these tests that any level passes:
+      1. its wet rows bracket the splash threshold (brackets_wet_threshold) and its hold-out
+         takes a wet case (holds_out_a_wet_case), so both walls are fitted and tested;
+      2. its wet rows bracket the threshold;
+      3. none.
+    A fit without a wet splash and a wet non-splash cannot place the wet threshold (it keeps
+    Cossali's), and one whose held-out cases are all dry reports no held-out error on the wet
+    wall; so a finer level whose wet cases have only begun does not replace a coarser fit of
+    both walls."""
     counts = {L: [c for c in report.by_level[L] if usable(c)] for L in report.levels}
-    any_bracket = any(brackets_wet_threshold(cs) for cs in counts.values())
-    rich = [L for L, cs in counts.items()
-            if len(cs) >= MIN_FIT_ROWS and (not any_bracket or brackets_wet_threshold(cs))]
+    tests = [lambda cs: brackets_wet_threshold(cs) and holds_out_a_wet_case(cs), brackets_wet_threshold,
+             lambda cs: True]
+    test = next(t for t in tests if any(t(cs) for cs in counts.values()) or t is tests[-1])
+    rich = [L for L, cs in counts.items() if len(cs) >= MIN_FIT_ROWS and test(cs)]
     if rich:
         L = max(rich)
     else:
@@ -279,8 +292,8 @@ class ModelSection:
         side_link = os.path.relpath(self.side, self.r.out)
         md = [f"`impact-fit` on the D/Δx = {L} table ({tab['rows']} rows with status ok, "
               f"{tab.get('rows_skipped_status', 0)} not run or failed; the level is the finest with at least "
-              f"{MIN_FIT_ROWS} usable rows, wet ones among them once any level has wet rows, else the one "
-              f"with most): **{n} usable cases, {n - len(held)} fitted, "
+              f"{MIN_FIT_ROWS} usable rows whose wet rows hold a splash and a non-splash and whose held-out "
+              f"cases include a wet one, where any level has them (`choose_level()`), else the one with most): **{n} usable cases, {n - len(held)} fitted, "
               f"{len(held)} held out** ({100 * len(held) / n:.0f} %). Model file "
               f"[{shown_model(self.model_path)}]({model_link}); its fit report, the points, the parity plots and "
               f"the table it was fitted on (a byte copy, sha256 {tab['sha256'][:12]}…) are in "

@@ -644,9 +644,12 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
   pending["status"] = "pending";
   cases.push_back(pending);
   writeTable(d / "res16", cases);
-  // A finer level whose wet cases have only begun: 10 dry rows and one wet crown, no wet splash
-  // (as D/dx = 32 after its first wet case). A fit on it could not place the wet threshold, so
-  // the model must still be fitted on D/dx = 16, whose wet rows splash and do not.
+  // A finer level whose wet cases have only begun: 10 dry rows, one wet crown and one wet splash
+  // (as D/dx = 32 after its first two wet cases). Its wet rows bracket the threshold, but the
+  // hold-out never takes a group's last case, so its three held-out cases would all be dry and
+  // the wet wall would have no held-out error: the model must still be fitted on D/dx = 16,
+  // whose hold-out takes a wet case. (A fit on a level with one wet crown and no wet splash,
+  // which cannot place the wet threshold at all, is passed over by the same rule.)
   json finer = json::array();
   for (const auto& c : cases) {
     if (c["status"] == "ok" && c["h_f"].get<double>() == 0.0) finer.push_back(c);
@@ -655,8 +658,12 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
   json firstWet = wetCase("wet_water_We200", "water", 998, 1.0e-3, 0.0728, 200.0, 2400);
   firstWet["N_s"] = firstWet["N_s_counted"];
   finer.push_back(firstWet);
+  json firstSplash = wetCase("wet_water_We300", "water", 998, 1.0e-3, 0.0728, 300.0, 2400);
+  firstSplash["N_s"] = firstSplash["N_s_counted"];
+  ASSERT_EQ(firstSplash["regime"], "splash");
+  finer.push_back(firstSplash);
   for (auto& c : finer) c["resolution"] = 24;
-  ASSERT_EQ(finer.size(), 11u);
+  ASSERT_EQ(finer.size(), 12u);
   writeTable(d / "res24", finer);
   ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
