@@ -149,7 +149,8 @@ def choose_level(report):
     counts = {L: [c for c in report.by_level[L] if usable(c)] for L in report.levels}
     tests = [lambda cs: brackets_wet_threshold(cs) and holds_out_a_wet_case(cs), brackets_wet_threshold,
              lambda cs: True]
-    test = next(t for t in tests if any(t(cs) for cs in counts.values()) or t is tests[-1])
+    # The strictest test some level passes (the last passes every level, and ends the search).
+    test = next(t for t in tests if t is tests[-1] or any(t(cs) for cs in counts.values()))
     rich = [L for L, cs in counts.items() if len(cs) >= MIN_FIT_ROWS and test(cs)]
     if rich:
         L = max(rich)
@@ -293,7 +294,8 @@ class ModelSection:
         md = [f"`impact-fit` on the D/Δx = {L} table ({tab['rows']} rows with status ok, "
               f"{tab.get('rows_skipped_status', 0)} not run or failed; the level is the finest with at least "
               f"{MIN_FIT_ROWS} usable rows whose wet rows hold a splash and a non-splash and whose held-out "
-              f"cases include a wet one, where any level has them (`choose_level()`), else the one with most): **{n} usable cases, {n - len(held)} fitted, "
+              f"cases include a wet one, where any level has them (`choose_level()`), else the one with "
+              f"most): **{n} usable cases, {n - len(held)} fitted, "
               f"{len(held)} held out** ({100 * len(held) / n:.0f} %). Model file "
               f"[{shown_model(self.model_path)}]({model_link}); its fit report, the points, the parity plots and "
               f"the table it was fitted on (a byte copy, sha256 {tab['sha256'][:12]}…) are in "
