@@ -94,6 +94,19 @@ TEST(ImpactCase, LateralAxesArePeriodicAndWideEnoughForTheSpread) {
   EXPECT_DOUBLE_EQ(d.max.x() - d.min.x(), 2.0 * c.halfWidth);
 }
 
+TEST(ImpactCase, TheSkyIsOpenAndNothingElseIs) {
+  // A secondary droplet faster than the box's height was sized for flies on above it (2-D,
+  // water at 3.5 m/s over delta = 0.2, D/dx = 50 lost its run to one until 2026-12-24).
+  for (const sph::Dimension dim : {sph::Dimension::Two, sph::Dimension::Three}) {
+    ImpactSpec s = spec2D();
+    s.dimension = dim;
+    const sph::ImpactCase c = sph::buildImpactCase(s);
+    const auto& d = c.config.geometry.domain;
+    const int vertical = dim == sph::Dimension::Two ? 1 : 2;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(d.openMax[static_cast<std::size_t>(k)], k == vertical) << "axis " << k;
+  }
+}
+
 TEST(ImpactCase, WetWallFilmIsWholeLayersAtRestAndSetsTheCrownWidth) {
   ImpactSpec s = spec2D();
   s.filmThickness = 5.2e-4;  // 5.2 Δx → 5 layers

@@ -248,6 +248,7 @@ ParticleSet SymmetryPlanes::unfold(const ParticleSet& particles) const {
 Domain SymmetryPlanes::unfoldedDomain(const Domain& domain) const {
   Vec3 lo = domain.lo(), hi = domain.hi();
   std::array<bool, 3> periodic{domain.periodic(0), domain.periodic(1), domain.periodic(2)};
+  std::array<bool, 3> open = domain.openHiSides();
   const std::array<int, 3> first = firstPlanePerAxis(m_planes);
   for (int axis = 0; axis < 3; ++axis) {
     const int k = first[static_cast<std::size_t>(axis)];
@@ -263,8 +264,9 @@ Domain SymmetryPlanes::unfoldedDomain(const Domain& domain) const {
     lo[axis] = std::min(far, mirrored);
     hi[axis] = std::max(far, mirrored);
     periodic[static_cast<std::size_t>(axis)] = other != nullptr;
+    open[static_cast<std::size_t>(axis)] = false;  // the unfolded box has both ends mirrored: one open side has no image
   }
-  return Domain(lo, hi, periodic, domain.dimension());
+  return Domain(lo, hi, periodic, domain.dimension(), open);
 }
 
 }  // namespace sph::boundary

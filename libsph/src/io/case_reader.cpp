@@ -395,10 +395,18 @@ void readFluid(const ObjectReader& root, FluidConfig& f) {
 }
 
 void readDomain(const ObjectReader& root, scenario::DomainConfig& d, Dimension dim) {
-  const ObjectReader r(objectOrEmpty(root, "domain"), root.path("domain"), {"min", "max", "periodic"});
+  const ObjectReader r(objectOrEmpty(root, "domain"), root.path("domain"), {"min", "max", "periodic", "open_max"});
   r.requiredVector("min", d.min, dim, "m");
   r.requiredVector("max", d.max, dim, "m");
   if (const json* v = r.find("periodic")) d.periodic = toBoolVector(*v, r.path("periodic"), dim);
+  if (const json* v = r.find("open_max")) d.openMax = toBoolVector(*v, r.path("open_max"), dim);
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (d.openMax[k] && d.periodic[k]) {
+      throw ConfigError(childPath(r.path("open_max"), k),
+                        std::string("must be false on a periodic axis (") + kAxisNames[k] +
+                            " is periodic: positions wrap, there is no side to pass), got true");
+    }
+  }
   checkOrdered(d.min, d.max, r.path("max"), dim, "domain");
 }
 
@@ -706,7 +714,8 @@ json caseToJson(const CaseConfig& c) {
   const auto& d = c.geometry.domain;
   j["domain"] = {{"min", vectorJson(d.min)},
                  {"max", vectorJson(d.max)},
-                 {"periodic", json::array({d.periodic[0], d.periodic[1], d.periodic[2]})}};
+                 {"periodic", json::array({d.periodic[0], d.periodic[1], d.periodic[2]})},
+                 {"open_max", json::array({d.openMax[0], d.openMax[1], d.openMax[2]})}};
   if (!c.geometry.symmetryPlanes.empty()) {
     json planes = json::array();
     for (const auto& p : c.geometry.symmetryPlanes) {

@@ -266,6 +266,10 @@ ImpactCase buildCase(const ImpactSpec& spec, bool checkFilmLayers) {
   }
   domain.min[vertical] = -wall - dx;
   domain.max[vertical] = top + 2.0 * c.normalSpeed * endTime + d0;
+  // The sky is open: a secondary droplet that outruns this height (in 2-D a crown rim's
+  // droplet at U = 3.5 m/s, D/dx = 50 rose faster than 2 U on average) flies on above it
+  // and is still counted, instead of ending the run as a particle that left the domain.
+  domain.openMax[static_cast<std::size_t>(vertical)] = true;
   if (dim == Dimension::Two) {
     domain.min.z() = 0.0;
     domain.max.z() = 0.0;

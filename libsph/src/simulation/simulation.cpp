@@ -153,7 +153,7 @@ namespace {
 
 Domain domainOf(const CaseConfig& c) {
   const auto& d = c.geometry.domain;
-  return Domain(d.min, d.max, d.periodic, c.numerics.dimension);
+  return Domain(d.min, d.max, d.periodic, c.numerics.dimension, d.openMax);
 }
 
 ParticleSet buildFromGeometry(const CaseConfig& c, const physics::TaitEos& eos) {

@@ -40,7 +40,8 @@ json fullCase2d() {
                  "wall_treatment": "dynamic-boundary", "cfl": 0.25, "viscous_eta_ratio": 0.02,
                  "skin_ratio": 0.3, "wall_layers": 4,
                  "density_diffusion": {"model": "molteni-colagrossi-2009", "delta": 0.15}},
-    "domain": {"min": [-0.1, -0.1, 0], "max": [0.6, 0.7, 0], "periodic": [true, false, false]},
+    "domain": {"min": [-0.1, -0.1, 0], "max": [0.6, 0.7, 0], "periodic": [true, false, false],
+               "open_max": [false, true, false]},
     "fluid_blocks": [
       {"shape": "box", "min": [0, 0], "max": [0.5, 0.1], "velocity": [0.5, 0], "hydrostatic": true},
       {"shape": "disc", "center": [0.25, 0.3], "radius": 0.05, "velocity": [0, -1.25]}
@@ -154,6 +155,7 @@ TEST(CaseReader, RoundTripsFullCaseThroughCaseToJson) {
   EXPECT_EQ(back.geometry.domain.min, sph::Vec3(-0.1, -0.1, 0));
   EXPECT_EQ(back.geometry.domain.max, sph::Vec3(0.6, 0.7, 0));
   EXPECT_EQ(back.geometry.domain.periodic, (std::array<bool, 3>{true, false, false}));
+  EXPECT_EQ(back.geometry.domain.openMax, (std::array<bool, 3>{false, true, false}));
   ASSERT_EQ(back.geometry.fluid.size(), 2u);
   EXPECT_EQ(back.geometry.fluid[0].shape, sph::scenario::FluidShape::Box);
   EXPECT_EQ(back.geometry.fluid[0].max, sph::Vec3(0.5, 0.1, 0));
@@ -396,6 +398,17 @@ TEST(CaseReader, RejectsDomainMaxNotAboveMin) {
   doc["numerics"]["dimension"] = 2;
   doc["domain"] = json::parse(R"({"min": [0, 0], "max": [1, 1]})");
   EXPECT_NO_THROW((void)sph::io::parseCase(doc));
+}
+
+TEST(CaseReader, RejectsAnOpenSideOnAPeriodicAxisNamingTheAxis) {
+  json doc = minimalCase();
+  doc["domain"]["periodic"] = json::array({true, false, false});
+  doc["domain"]["open_max"] = json::array({true, false, false});
+  expectError(doc, "/domain/open_max/0", {"must be false on a periodic axis", "x is periodic", "got true"});
+  doc["domain"]["open_max"] = json::array({false, false, true});
+  EXPECT_EQ(sph::io::parseCase(doc).geometry.domain.openMax, (std::array<bool, 3>{false, false, true}));
+  doc["domain"]["open_max"] = json::array({false, true});
+  expectError(doc, "/domain/open_max", {"must be an array of 3 booleans"});
 }
 
 TEST(CaseReader, RejectsEmptyBoxAndBlocksOutsideTheDomain) {

@@ -11,6 +11,7 @@
 
 #include "sph/simulation/standard_cases.hpp"
 #include "sph/core/error.hpp"
+#include "sph/neighbours/domain.hpp"
 #include "sph/simulation/simulation.hpp"
 
 namespace sph {
@@ -176,6 +177,68 @@ TEST(Divergence, AParticleLeavingTheDomainNamesStepParticleAndQuantity) {
     EXPECT_GE(e.particle(), 0);
     EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
   }
+}
+
+// A block of water in free flight upwards (gravity reversed, no walls), in three boxes: a tall
+// closed one it never leaves; a short one whose top it passes; the same short box with the
+// top open (DomainConfig::openMax, an impact's sky). The open box must run on as the tall
+// one does: the neighbour grid's top layer of cells holds the particles past the side, so no
+// pair is lost.
+CaseConfig risingBlock(Real top, bool open) {
+  CaseConfig config = cases::damBreak2D();
+  config.geometry.walls.clear();
+  config.geometry.fluid.front().hydrostatic = false;
+  config.gravity = Vec3(0, 9.81, 0);
+  config.geometry.domain.max.y() = top;
+  config.geometry.domain.openMax = {false, open, false};
+  return config;
+}
+
+TEST(OpenTop, ABlockRisingThroughAnOpenTopFliesOnAsInATallerBox) {
+  const Real t = 0.3;  // the block rises by g t^2 / 2 = 0.44 m: its bottom (y = 0) passes y = 0.4
+  Simulation tall(risingBlock(2.0, false));
+  Simulation open(risingBlock(0.4, true));
+  tall.advanceTo(t);
+  open.advanceTo(t);
+  std::map<long, std::size_t> where;
+  for (std::size_t i = 0; i < tall.particles().fluidCount(); ++i) where[tall.particles().id()[i]] = i;
+  ASSERT_EQ(open.particles().fluidCount(), tall.particles().fluidCount());
+  Real lowest = 1e9, worst = 0.0, meanVy = 0.0;
+  const std::size_t n = open.particles().fluidCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = open.particles().x()[i];
+    lowest = std::min(lowest, x.y());
+    worst = std::max(worst, (x - tall.particles().x()[where.at(open.particles().id()[i])]).norm());
+    meanVy += open.particles().v()[i].y() / static_cast<Real>(n);
+  }
+  EXPECT_GT(lowest, 0.4) << "the whole block is past the open top";
+  // The same pairs: a lost pair would change a density, and the block's shape with it. Measured
+  // 2026-12-24: the two runs agree bit for bit (worst = 0); the bound allows another summation
+  // order, should the neighbour grid ever order pairs by cell, and is 1e-10 of a spacing.
+  EXPECT_LT(worst, 2e-12) << "largest position difference to the tall box [m]";
+  // Pair forces are antisymmetric, so the block's momentum changes by gravity alone.
+  EXPECT_NEAR(meanVy, 9.81 * open.time(), 1e-9 * 9.81 * t);
+}
+
+TEST(OpenTop, AClosedTopStillStopsTheRunWhereTheBlockLeaves) {
+  Simulation closed(risingBlock(0.4, false));
+  try {
+    closed.advanceTo(0.3);
+    FAIL() << "expected a NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OpenTop, TheBoxDropsAnOpenSideOnAPeriodicAxisAndOnZIn2D) {
+  const Domain d(Vec3(0, 0, 0), Vec3(1, 1, 1), {true, false, false}, Dimension::Three, {true, true, false});
+  EXPECT_FALSE(d.openHi(0)) << "a periodic axis has no side to pass";
+  EXPECT_TRUE(d.openHi(1));
+  EXPECT_TRUE(d.contains(Vec3(0.5, 7.0, 0.5)));
+  EXPECT_FALSE(d.contains(Vec3(0.5, -0.1, 0.5))) << "the lower side stays closed";
+  EXPECT_FALSE(d.contains(Vec3(0.5, 0.5, 1.1))) << "z is closed";
+  const Domain flat(Vec3(0, 0, 0), Vec3(1, 1, 0), {false, false, false}, Dimension::Two, {false, false, true});
+  EXPECT_FALSE(flat.openHi(2));
 }
 
 TEST(Divergence, ANonFiniteVelocityIsReportedWithItsParticle) {

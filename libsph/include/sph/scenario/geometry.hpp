@@ -55,6 +55,9 @@ struct DomainConfig {
   Vec3 min = Vec3::Zero();  ///< [m]
   Vec3 max = Vec3::Zero();  ///< [m]
   std::array<bool, 3> periodic{false, false, false};
+  /// Open upper sides: particles may pass x[k] = max[k] and the flow goes on (sph::Domain);
+  /// an impact's sky. Not on a periodic axis.
+  std::array<bool, 3> openMax{false, false, false};
 };
 
 /// A mirror plane x[axis] = position. The simulated liquid lies on the side `side` of it
