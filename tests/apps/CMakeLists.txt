@@ -53,6 +53,7 @@ target_compile_definitions(campaign_report_test PRIVATE
   SPH_BATCH_EXE="$<TARGET_FILE:sph-batch>"
   SPH_PYTHON3="${SPH_PYTHON3}"
   SPH_CAMPAIGN_REPORT="${PROJECT_SOURCE_DIR}/bench/validation/campaign_report.py"
+  SPH_CROWN_BASE_2D_REPORT="${PROJECT_SOURCE_DIR}/bench/validation/crown_base_2d/report.py"
   SPH_CAMPAIGN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs/campaign"
   SPH_IMPACT_BIN="$<TARGET_FILE_DIR:impact-fit>")
 # Section 9 of the report fits the impact model with impact-fit and maps it with impact-eval.

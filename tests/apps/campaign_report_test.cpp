@@ -513,6 +513,45 @@ TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "FAIL") << note;
 }
 
+TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDroplet) {
+  // bench/validation/crown_base_2d/report.py on three planar levels whose crown base is
+  // R/D0 = t*^½ + 5 (dx/D0)², a second-order error: the observed order must come out as 2.00
+  // at every t*, from the frames. At the finest level a droplet lands 3 D0 out at t* = 4 and
+  // sets the "outermost r in the film band": its frames from there must read "–", and the
+  // order "none" where a level has no value.
+  const fs::path d = workDir("crown_base_2d");
+  json cases = json::array();
+  for (const int level : {25, 50, 100}) {
+    const double d0 = 2.0e-3, dx = d0 / level;
+    json ts{{"t_star", json::array()}, {"D_base", json::array()}, {"H_c", json::array()}};
+    for (int i = 0; i <= 60; ++i) {
+      const double t = 0.1 * i;
+      double r = std::sqrt(t) + 5.0 * (dx / d0) * (dx / d0);
+      if (level == 100 && t >= 3.95) r = 3.0 + std::sqrt(t);
+      ts["t_star"].push_back(t);
+      ts["D_base"].push_back(t > 0 ? json(2.0 * r * d0) : json(nullptr));
+      ts["H_c"].push_back(0.3 * t * d0);
+    }
+    cases.push_back(json{{"case", "res_res" + std::to_string(level)}, {"status", "ok"}, {"message", ""},
+                         {"dimension", 2}, {"liquid", "water"}, {"D", d0}, {"D0", d0}, {"dx", dx}, {"U", 3.5},
+                         {"h_f", 0.2 * d0}, {"delta", 0.2}, {"resolution", level}, {"t_star_end", 6.0},
+                         {"N_drop", 100 * level}, {"N_film", 50 * level}, {"N_wall", 25 * level},
+                         {"steps", 100 * level}, {"wall_time_s", level}, {"regime", "crown"}, {"N_s_counted", 0},
+                         {"H_c_max", 1.8 * d0}, {"t_star_H_max", 6.0}, {"time_series", ts}});
+  }
+  writeTable(d / "table", cases);
+  const std::string cmd = std::string(SPH_PYTHON3) + " " + SPH_CROWN_BASE_2D_REPORT + " " + (d / "table").string() +
+                          " -o " + (d / "docs").string();
+  ASSERT_EQ(run(cmd, d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "crown_base_2d.md");
+  EXPECT_TRUE(fs::exists(d / "docs" / "img" / "crown_base_2d.png"));
+  EXPECT_TRUE(contains(md, "| p | 2.00 | 2.00 | 2.00 | 2.00 | none | none | none |")) << md;
+  // R/D0 at t* = 1 is 1 + 5/625 = 1.008 at D/dx = 25, +0.75 % of D/dx = 100's 1.0005.
+  EXPECT_TRUE(contains(md, "| 25 | 0.715 (+1.1 %) | 1.008 (+0.7 %) |")) << md;
+  EXPECT_TRUE(contains(md, "| 100 | 0.708 | 1.000 | 1.415 | 1.733 | – | – | – |")) << md;
+  EXPECT_TRUE(contains(md, "| 100 | 0.50 | 0.50 | 0.50 | 0.50 | – | 0.499 | t* = 4.0 (jumps) |")) << md;
+}
+
 TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheShorterRun) {
   // Two crowns of a level table (t*_end = 3, still rising at the end) repeated to t*_end = 6
   // in a study folder, both above Cossali's K_c: in one the crown peaks at t* = 4.5 and a

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The crown base against resolution in 2-D (docs/validation.md §3): runs crown_base_2d.json
+# with sph-batch into bench/validation/crown_base_2d/results (resumes: finished cases are
+# skipped by their records, a case in progress resumes from its 10-minute save under the same
+# build), then writes docs/crown_base_2d.md and docs/img/crown_base_2d.png.
+#
+#   bench/validation/crown_base_2d/run.sh [--threads N] [--build DIR]
+#
+# Cost (measured 2026-12-24, one thread beside a two-thread campaign case): D/dx = 25, 35, 50,
+# 75 in 22 s, 81 s, 349 s and 1 513 s (25 min). It builds nothing: cmake --build build/release
+# --target sph-batch.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../../.." && pwd)"
+threads=1
+build="${SPH_BUILD_DIR:-$root/build/release}"
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --threads) threads="$2"; shift 2 ;;
+    --build) build="$2"; shift 2 ;;
+    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "crown_base_2d/run.sh: unknown option '$1' (allowed: --threads N, --build DIR)" >&2; exit 2 ;;
+  esac
+done
+exe="$build/apps/sph-batch"
+[[ -x "$exe" ]] || { echo "crown_base_2d/run.sh: $exe not found; build it first: cmake --build $build --target sph-batch" >&2; exit 1; }
+"$exe" "$here/crown_base_2d.json" -o "$here/results" --threads "$threads"
+/usr/bin/python3 "$here/report.py" "$here/results" -o "$root/docs"
