@@ -44,13 +44,13 @@ def nearest(t, v, t_star):
     return float(v[k]) if abs(t[k] - t_star) <= 0.051 else math.nan
 
 
-def crown_base(c):
-    """R/D0 at TIMES, from the frames the campaign fits (campaign_report.crown_radius): after
-    the base falls or jumps (a droplet landing further out) the "outermost r in the film band"
-    is no longer the crown's, so those frames read "–"."""
-    tr = cr.crown_radius(c)
-    t, r = (tr[0], tr[1]) if tr is not None else (np.array([]), np.array([]))
-    return [nearest(t, r, ts) for ts in TIMES]
+def crown_base(fit):
+    """R/D0 at TIMES, from the frames the campaign fits (campaign_report.yarin_weiss_fit, whose
+    frames are crown_radius's): after the base falls or jumps (a droplet landing further out)
+    the "outermost r in the film band" is no longer the crown's, so those frames read "–"."""
+    if isinstance(fit, str):  # too few frames with a crown base
+        return [math.nan for _ in TIMES]
+    return [nearest(fit["t"], fit["r"], ts) for ts in TIMES]
 
 
 def observed_order(levels, values):
@@ -93,7 +93,7 @@ def main():
 
     fits = {c.level: cr.yarin_weiss_fit(c) for c in done}
     finest = done[-1]
-    R = {c.level: crown_base(c) for c in done}
+    R = {c.level: crown_base(fits[c.level]) for c in done}
     H = {c.level: [nearest(c.series["t_star"], c.series["H_c"] / c["D0"], t) for t in TIMES] for c in done}
 
     root = pathlib.Path(__file__).resolve().parents[3]
