@@ -69,7 +69,9 @@ YW_FIT_FROM = 0.2             # crown-base frames used from t* = 0.2 (past the f
 YW_MIN_FRAMES = 4
 YW_WINDOWS = ((0.2, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.5), (4.5, 6.0))  # local exponents, §5 (shown)
 YW_FALL_DX = 0.5              # a fall of R by more than half a particle spacing ends the fit (see crown_radius)
-YW_JUMP = 2.0                 # a step of R above twice the largest before it ends the fit (see crown_radius)
+YW_JUMP = 2.0                 # a step of R above twice the largest of the last YW_JUMP_FRAMES ends the fit ...
+YW_JUMP_FRAMES = 5            # ... (half a t* at the campaign's output interval) ...
+YW_JUMP_MIN_DX = 2.0          # ... when it is also above two particle spacings (see crown_radius)
 COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
 OKAWA_EXPONENT = 1.8          # §4: N ~ K^1.8 (Okawa et al. 2006), shown, not a tolerance
@@ -435,22 +437,29 @@ def crown_radius(c):
     t, r = c.series["t_star"], c.series["D_base"] / (2 * c["D0"])
     keep = np.isfinite(t) & np.isfinite(r) & (r > 0) & (t >= YW_FIT_FROM - 1e-9)
     t, r = t[keep], r[keep]
-    # The crown base only grows. The first frame where R falls, or jumps by more than
-    # YW_JUMP times the largest step before it, ends the fit: the "outermost r in the film
-    # band" has then moved off the crown (a splashed droplet that landed on the film further
-    # out, or a wave at the domain's edge). R is the position of one particle, so it moves in
-    # steps of the lattice and jitters by a small part of a spacing from frame to frame (at
-    # D/dx = 32 by 0.02 dx as the base creeps): a fall counts only beyond YW_FALL_DX spacings.
+    # The crown base only grows, and slows as it grows. The first frame where R falls, or jumps
+    # by more than YW_JUMP times the largest of its last YW_JUMP_FRAMES steps, ends the fit: the
+    # "outermost r in the film band" has then moved off the crown (a splashed droplet that
+    # landed on the film further out, or a wave at the domain's edge). The jump is measured
+    # against the recent steps, not against all before it: the early base moves several
+    # spacings a frame, and a fragment that lands a few spacings ahead of a slow late base
+    # (in the 2-D study at D/dx = 75, 16 spacings at t* = 2.8 against 3 a frame) would hide
+    # behind those early steps. R is the position of one particle, so it moves in steps of the
+    # lattice: a base that stood still for a few frames and then moves on by a spacing is not a
+    # jump, so a jump must also exceed YW_JUMP_MIN_DX spacings; and it jitters by a small part
+    # of a spacing from frame to frame (at D/dx = 32 by 0.02 dx as the base creeps), so a fall
+    # counts only beyond YW_FALL_DX spacings.
     dx = c["dx"] / c["D0"]
     dx = dx if np.isfinite(dx) else 0.0
-    end, biggest, how = len(r), 0.0, None
+    end, how = len(r), None
+    steps = np.diff(r)
     for k in range(1, len(r)):
-        step = r[k] - r[k - 1]
-        how = "falls" if step < -YW_FALL_DX * dx else "jumps" if biggest > 0 and step > YW_JUMP * biggest else None
+        step, recent = steps[k - 1], steps[max(0, k - 1 - YW_JUMP_FRAMES):k - 1]
+        jumps = len(recent) > 0 and step > YW_JUMP * max(recent.max(), 0.0) and step > YW_JUMP_MIN_DX * dx
+        how = "falls" if step < -YW_FALL_DX * dx else "jumps" if jumps else None
         if how:
             end = k
             break
-        biggest = max(biggest, step)
     return t[:end], r[:end], ((t[end], how) if end < len(t) else None)
 
 
@@ -823,7 +832,8 @@ class Report:
         md = self.md
         md += ["## 5. Wet wall: crown radius against Yarin & Weiss (1995)", "",
                f"R = D_base/2 (outcomes.md) over the frames with t* ≥ {YW_FIT_FROM}, up to the first frame where "
-               f"R falls or jumps by more than {YW_JUMP:g}× the largest step before it (the outermost liquid in "
+               f"R falls, or jumps by more than {YW_JUMP:g}× the largest of its last {YW_JUMP_FRAMES} steps and more than "
+               f"{YW_JUMP_MIN_DX:g} particle spacings (the outermost liquid in "
                "the film band has then left the crown: a splashed droplet landing on the film further out, or "
                "a wave at the domain's edge; the frames used are listed). Prefactor C from "
                "(R/D0)² = C² (t* − t0*) (exponent held at ½, as `sph::diagnostics::fitCrownRadiusLaw`) against "

@@ -513,6 +513,43 @@ TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "FAIL") << note;
 }
 
+TEST(CampaignReport, TheCrownRadiusFitEndsWhereADropletLandsJustAheadOfASlowBase) {
+  // Two crowns whose base follows R = C_YW t*^½ at D/dx = 32, so it moves 5.2 spacings a frame
+  // at t* = 0.3 and 1.5 at t* = 3. In one a fragment lands 6 spacings ahead of the base at
+  // t* = 3 and sets the "outermost r" from there (as at D/dx = 75 in the 2-D study): a step of
+  // 7.5 spacings, below twice the early steps but five times the recent ones, so the fit must
+  // end there. In the other the base stands still for five frames from t* = 3 and then moves
+  // on by 1.5 spacings (R is one particle's position and moves by lattice steps): no step
+  // before it is larger, but it is below two spacings, so the fit must run to t*_end.
+  const fs::path d = workDir("landed_fragment");
+  const auto crown = [](const std::string& name, bool landed) {
+    json c = wetCase(name, "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+    const double d0 = c["D0"].get<double>(), cyw = sph::yarinWeissCoefficient(0.1);
+    const double dx = d0 / 32.0, s = dx / d0;
+    c["dx"] = dx;
+    json ts{{"t_star", json::array()}, {"beta", json::array()}, {"D_base", json::array()}};
+    for (int i = 0; i <= 60; ++i) {
+      const double t = 0.1 * i;
+      double r = cyw * std::sqrt(t);
+      if (landed && i >= 30) r += 6.0 * s;
+      if (!landed && i >= 30) r = cyw * std::sqrt(2.9) + (i >= 35 ? 1.5 * s + cyw * (std::sqrt(t) - std::sqrt(3.5)) : 0.0);
+      ts["t_star"].push_back(t);
+      ts["beta"].push_back(8.0);
+      ts["D_base"].push_back(t > 0 ? json(2.0 * r * d0) : json(nullptr));
+    }
+    c["time_series"] = ts;
+    c["t_star_end"] = 6.0;
+    return c;
+  };
+  writeTable(d / "res16", json::array({crown("wet_water_landed", true), crown("wet_water_pauses", false)}));
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_landed"), "| 28 (0.20–2.90; R jumps at 3.00) |"))
+      << caseLine(md, "## 5.", "wet_water_landed");
+  EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_pauses"), "| 59 (0.20–6.00) |"))
+      << caseLine(md, "## 5.", "wet_water_pauses");
+}
+
 TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDroplet) {
   // bench/validation/crown_base_2d/report.py on three planar levels whose crown base is
   // R/D0 = t*^½ + 5 (dx/D0)², a second-order error: the observed order must come out as 2.00
