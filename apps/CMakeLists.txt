@@ -10,4 +10,9 @@ if(SPH_ENABLE_MPI AND MPI_CXX_FOUND)
   target_link_libraries(sph-batch PRIVATE MPI::MPI_CXX)
   target_compile_definitions(sph-batch PRIVATE SPH_BATCH_WITH_MPI)
 endif()
+# A case saved in progress is finished only by a build of the same code (case_checkpoint.hpp):
+# the fingerprint hashes every source compiled into sph-batch and the compiler settings.
+sph_add_source_fingerprint(sph-batch sph::app kBuildFingerprint
+  PATHS CMakeLists.txt cmake libsph data/calibration apps/CMakeLists.txt apps/sph-batch apps/sph-run/progress.cpp
+        apps/sph-run/progress.hpp apps/sph-run/threads.hpp)
 install(TARGETS sph-batch)

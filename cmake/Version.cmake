@@ -19,3 +19,33 @@ function(sph_add_git_commit_source target namespace)
   target_sources(${target} PRIVATE ${out})
   add_dependencies(${target} ${target}_git_commit)
 endfunction()
+
+# sph_add_source_fingerprint(<target> <namespace> <symbol> PATHS <path>...): <target> gets
+# <namespace>::<symbol>, a hash of the files under PATHS (relative to the project root) and of
+# the compiler and flags of this build (cmake/SourceFingerprint.cmake), re-read on every build.
+# It names the code a binary runs, where kGitCommit names the commit it came from: a commit
+# that changes no file under PATHS leaves it unchanged, and an uncommitted edit changes it
+# (kGitCommit says only "-dirty").
+function(sph_add_source_fingerprint target namespace symbol)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "PATHS")
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
+  # Everything besides the sources that sets the compiled code: the compiler, the build type
+  # and its flags, and the options that add flags (sanitizers) or code paths (OpenMP, MPI).
+  set(extra "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} | ${CMAKE_CXX_FLAGS} | "
+            "${CMAKE_CXX_FLAGS_${_config}} | sanitizers=${SPH_ENABLE_SANITIZERS} openmp=${SPH_ENABLE_OPENMP} "
+            "mpi=${SPH_ENABLE_MPI}")
+  string(REPLACE ";" "" extra "${extra}")
+  string(REPLACE "|" "/" extra "${extra}")
+  list(JOIN arg_PATHS "|" paths)
+  set(out "${CMAKE_BINARY_DIR}/generated/${target}_${symbol}.cpp")
+  set(args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${out} -DNAMESPACE=${namespace} -DSYMBOL=${symbol}
+           "-DPATHS=${paths}" "-DEXTRA=${extra}" -P ${PROJECT_SOURCE_DIR}/cmake/SourceFingerprint.cmake)
+  execute_process(COMMAND ${CMAKE_COMMAND} ${args})   # so the source exists at generate time
+  add_custom_target(${target}_${symbol}
+    COMMAND ${CMAKE_COMMAND} ${args}
+    BYPRODUCTS ${out}
+    COMMENT "Hashing the sources of ${target}"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${out})
+  add_dependencies(${target} ${target}_${symbol})
+endfunction()

@@ -21,7 +21,8 @@ void writePartial(const std::filesystem::path& file, const Simulation& sim,
   const json driver = {{"outcome", io::outcomeStateToJson(outcome.state())},
                        {"wall_time_s", wallSeconds},
                        {"wall_guard_corrections", wallGuardCorrections},
-                       {"resumed_from", resumedFrom}};
+                       {"resumed_from", resumedFrom},
+                       {"build_fingerprint", kBuildFingerprint}};
   // Mirror ghosts are rebuilt from the owned particles on restart (as sph-run's checkpoints).
   const ParticleSet owned = sim.particles().ghostCount() == 0 ? sim.particles() : sim.ownedParticles();
   io::writeCheckpoint(file, owned, sim.time(), sim.stepCount(), config, driver.dump());
@@ -37,18 +38,20 @@ std::optional<PartialCase> loadPartial(const std::filesystem::path& file, const 
       why = "it was written for other inputs";
       return std::nullopt;
     }
-    // The restart is exact only with the same solver: a partial case of another build is
-    // rerun from its start rather than finished by a different code.
-    if (cp.sphVersion != kVersion || cp.gitCommit != kGitCommit) {
-      why = "it was written by sph " + cp.sphVersion + " (" + cp.gitCommit + "), this is " + kVersion + " (" +
-            kGitCommit + ")";
-      return std::nullopt;
-    }
     if (cp.driverState.empty()) {
       why = "it holds no outcome state";
       return std::nullopt;
     }
     const json driver = json::parse(cp.driverState);
+    // The restart is exact only with the same code: a partial case of another build is rerun
+    // from its start rather than finished by a different solver. Saves from before the
+    // fingerprint have none and count as another build.
+    const std::string fingerprint = driver.value("build_fingerprint", std::string("none"));
+    if (cp.sphVersion != kVersion || fingerprint != kBuildFingerprint) {
+      why = "it was written by another build (sph " + cp.sphVersion + ", commit " + cp.gitCommit + ", build " +
+            fingerprint + "), this is sph " + kVersion + ", commit " + kGitCommit + ", build " + kBuildFingerprint;
+      return std::nullopt;
+    }
     PartialCase p;
     p.outcome = io::outcomeStateFromJson(driver.at("outcome"));
     p.wallSeconds = driver.at("wall_time_s").get<double>();

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "build_fingerprint.hpp"
 #include "sph/diagnostics/impact_outcome.hpp"
 #include "sph/io/impact_reader.hpp"
 #include "sph/simulation/simulation.hpp"
@@ -37,8 +38,8 @@ struct PartialCase {
   nlohmann::json resumedFrom = nlohmann::json::array();  ///< earlier resume points of this run
 };
 
-/// The saved state of the case, when `file` exists and was written by this build for this
-/// case. Otherwise nothing, and `why` says why a file that exists is not used (another case,
+/// The saved state of the case, when `file` exists and was written for this case by a build
+/// with this kBuildFingerprint. Otherwise nothing, and `why` says why a file that exists is not used (another case,
 /// another solver build, unreadable), so the caller starts afresh and says so.
 std::optional<PartialCase> loadPartial(const std::filesystem::path& file, const std::string& config, std::string& why);
 

@@ -91,7 +91,7 @@ std::optional<Options> parseArgs(int argc, char** argv) {
       std::exit(0);
     }
     if (a == "--version") {
-      std::printf("sph-batch %s (%s)\n", sph::kVersion, sph::kGitCommit);
+      std::printf("sph-batch %s (%s, build %s)\n", sph::kVersion, sph::kGitCommit, sph::app::kBuildFingerprint);
       std::exit(0);
     }
     if (a == "-o" || a == "--output") {
@@ -447,8 +447,9 @@ int run(const Options& opt, Scheduler& sched) {
   }
   std::vector<std::optional<json>> cache;  // rank 0's records
   if (root) {
-    std::printf("sph-batch %s (%s): batch '%s', %zu cases, %zu to run (%zu done before), %d rank(s) x %s thread(s), output in %s\n",
-                sph::kVersion, sph::kGitCommit, batch.name.c_str(), batch.cases.size(), todo.size(),
+    std::printf("sph-batch %s (%s, build %s): batch '%s', %zu cases, %zu to run (%zu done before), %d rank(s) x %s thread(s), output in %s\n",
+                sph::kVersion, sph::kGitCommit, sph::app::kBuildFingerprint, batch.name.c_str(), batch.cases.size(),
+                todo.size(),
                 batch.cases.size() - todo.size(), sched.size(),
                 chooseThreads ? ("1 per 20000 particles, at most " + std::to_string(threads)).c_str()
                               : std::to_string(threads).c_str(),

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "build_fingerprint.hpp"
 #include "sph/core/error.hpp"
 #include "sph/core/version.hpp"
 #include "sph/diagnostics/outcome_series.hpp"
@@ -98,6 +99,7 @@ json baseRecord(const io::BatchCase& c, const ImpactCase* b) {
   rec["format_version"] = kTableFormatVersion;
   rec["sph_version"] = kVersion;
   rec["git_commit"] = kGitCommit;
+  rec["build_fingerprint"] = kBuildFingerprint;
   rec["hash"] = c.hash;
   rec["name"] = c.name;
   rec["impact"] = c.resolved;

@@ -17,8 +17,9 @@
 # RESULTS/resN/cases/<hash>.json says ok, so killing this script (or the machine) at any
 # moment and running the same command again continues with the next unfinished case. The
 # case that was running resumes from its last save (sph-batch writes RESULTS/resN/partial/
-# <hash>.h5 every 10 minutes of wall time, docs/batch.md) when the same sph-batch build runs
-# it again, and starts over otherwise (another commit, another machine). Cases that failed (e.g. the contact angles the 3-D
+# <hash>.h5 every 10 minutes of wall time, docs/batch.md) when a build of the same code runs
+# it again (same build fingerprint: solver sources and compiler settings; commits of docs or
+# scripts do not change it), and starts over otherwise. Cases that failed (e.g. the contact angles the 3-D
 # wetting calibration refuses) are retried on every run; they fail again in milliseconds.
 # A lock (RESULTS/.lock) keeps two copies from running batches into the same tables at once
 # (--report-only takes no lock: the tables are replaced atomically). The lock is held by

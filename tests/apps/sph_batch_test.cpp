@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sph/io/checkpoint.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -229,9 +231,10 @@ TEST(SphBatch, ASaveThatCannotBeWrittenLeavesTheCaseRunning) {
   EXPECT_EQ(table(d / "out" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
 }
 
-// A save that does not belong to the case (other inputs, or a damaged file) is not used: the
-// case starts afresh, says why, and ends as the uninterrupted run.
-TEST(SphBatch, ASaveOfOtherInputsOrADamagedOneIsNotResumed) {
+// A save that does not belong to the case (other inputs, another build of the solver, or a
+// damaged file) is not used: the case starts afresh, says why, and ends as the uninterrupted
+// run.
+TEST(SphBatch, ASaveOfOtherInputsAnotherBuildOrADamagedOneIsNotResumed) {
   const fs::path d = workDir("foreign_save");
   const std::string batch = (kCases / "mid_case_batch.json").string();
   ASSERT_EQ(run(batch + " -o " + (d / "whole").string() + " --threads 1", d / "whole.txt"), 0) << slurp(d / "whole.txt");
@@ -249,6 +252,26 @@ TEST(SphBatch, ASaveOfOtherInputsOrADamagedOneIsNotResumed) {
   EXPECT_NE(slurp(d / "out.txt").find("not resumed from"), std::string::npos) << slurp(d / "out.txt");
   EXPECT_NE(slurp(d / "out.txt").find("written for other inputs"), std::string::npos) << slurp(d / "out.txt");
   EXPECT_EQ(table(d / "out" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
+  // A save of this case by another build: its build fingerprint (the hash of the sources and
+  // compiler settings, which a commit of docs alone leaves as it is) differs from this one's.
+  const fs::path mine = d / "mine" / "partial" / (hash + ".h5");
+  EXPECT_EQ(run(batch + " -o " + (d / "mine").string() + " --threads 1 --checkpoint-every 1e-9 --abort-after-checkpoints 2",
+                d / "mine.txt"),
+            75);
+  ASSERT_TRUE(fs::exists(mine)) << slurp(d / "mine.txt");
+  ASSERT_EQ(run("--version", d / "version.txt"), 0);
+  sph::io::CheckpointState cp = sph::io::readCheckpoint(mine);
+  json driver = json::parse(cp.driverState);
+  ASSERT_TRUE(driver.contains("build_fingerprint"));
+  const std::string fingerprint = driver["build_fingerprint"];
+  EXPECT_NE(slurp(d / "version.txt").find("build " + fingerprint + ")"), std::string::npos) << slurp(d / "version.txt");
+  driver["build_fingerprint"] = "0123456789abcdef";
+  sph::io::writeCheckpoint(mine, cp.particles, cp.time, cp.step, cp.configJson, driver.dump());
+  ASSERT_EQ(run(batch + " -o " + (d / "mine").string() + " --threads 1", d / "another.txt"), 0) << slurp(d / "another.txt");
+  EXPECT_NE(slurp(d / "another.txt").find("written by another build"), std::string::npos) << slurp(d / "another.txt");
+  EXPECT_NE(slurp(d / "another.txt").find("build 0123456789abcdef), this is"), std::string::npos)
+      << slurp(d / "another.txt");
+  EXPECT_EQ(table(d / "mine" / "outcomes.csv"), table(d / "whole" / "outcomes.csv"));
   // A damaged save: the same.
   fs::remove_all(d / "out" / "cases");
   std::ofstream(d / "out" / "partial" / (hash + ".h5")) << "not an HDF5 file";

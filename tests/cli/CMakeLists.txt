@@ -25,3 +25,10 @@ add_test(NAME InstalledPackage.ConsumerProjectBuildsAndRuns
 # It compiles a program: run alone, so `ctest -j` neighbours do not double its ~12 s.
 set_tests_properties(InstalledPackage.ConsumerProjectBuildsAndRuns PROPERTIES
   LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The build fingerprint that decides whether sph-batch may finish a saved case
+# (cmake/SourceFingerprint.cmake): it follows the sources and compiler settings, not commits.
+add_test(NAME BuildFingerprint.FollowsTheSourcesAndFlagsNotTheRestOfTheTree
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/SourceFingerprint.cmake
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fingerprint -P ${CMAKE_CURRENT_SOURCE_DIR}/source_fingerprint.cmake)
+set_tests_properties(BuildFingerprint.FollowsTheSourcesAndFlagsNotTheRestOfTheTree PROPERTIES LABELS unit TIMEOUT 60)
