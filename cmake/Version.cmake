@@ -35,7 +35,6 @@ function(sph_add_source_fingerprint target namespace symbol)
             "${CMAKE_CXX_FLAGS_${_config}} | sanitizers=${SPH_ENABLE_SANITIZERS} openmp=${SPH_ENABLE_OPENMP} "
             "mpi=${SPH_ENABLE_MPI}")
   string(REPLACE ";" "" extra "${extra}")
-  string(REPLACE "|" "/" extra "${extra}")
   list(JOIN arg_PATHS "|" paths)
   set(out "${CMAKE_BINARY_DIR}/generated/${target}_${symbol}.cpp")
   set(args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${out} -DNAMESPACE=${namespace} -DSYMBOL=${symbol}

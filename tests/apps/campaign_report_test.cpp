@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "impactmodel/correlations/correlations.hpp"
+#include "sph/io/snapshot_writer.hpp"
+#include "sph/particles/particle_set.hpp"
 #include "sph/simulation/impact_case.hpp"
 
 namespace fs = std::filesystem;
@@ -577,6 +579,9 @@ TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDropl
                          {"H_c_max", 1.8 * d0}, {"t_star_H_max", 6.0}, {"time_series", ts}});
   }
   writeTable(d / "table", cases);
+  // The sheet thickness (sheet_thickness.py's CSV beside the table): one row per level and t*.
+  std::ofstream(d / "table" / "sheet_thickness.csv") << "# fixture\nresolution,t_star,thickness_dx,thickness_D0,sides\n"
+                                                        "25,1,5.39,0.21560,2\n25,2,5.05,0.20200,2\n50,2,9.80,0.19600,2\n";
   const std::string cmd = std::string(SPH_PYTHON3) + " " + SPH_CROWN_BASE_2D_REPORT + " " + (d / "table").string() +
                           " -o " + (d / "docs").string();
   ASSERT_EQ(run(cmd, d / "report.txt"), 0) << slurp(d / "report.txt");
@@ -587,7 +592,78 @@ TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDropl
   EXPECT_TRUE(contains(md, "| 25 | 0.715 (+1.1 %) | 1.008 (+0.7 %) |")) << md;
   EXPECT_TRUE(contains(md, "| 100 | 0.708 | 1.000 | 1.415 | 1.733 | – | – | – |")) << md;
   EXPECT_TRUE(contains(md, "| 100 | 0.50 | 0.50 | 0.50 | 0.50 | – | 0.499 | t* = 4.0 (jumps) |")) << md;
+  EXPECT_TRUE(contains(md, "| D/Δx | t* = 1 | t* = 2 |\n| --- | --- | --- |\n| 25 | 5.4 (0.216) | 5.0 (0.202) |\n"
+                           "| 50 | – | 9.8 (0.196) |"))
+      << md;
 }
+
+#ifdef SPH_SNAPSHOT_CSV
+TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) {
+  // bench/validation/crown_base_2d/sheet_thickness.py on snapshots built here: a film 6
+  // spacings thick on a wall, and on each side a straight sheet of known normal thickness T,
+  // leaning outwards by 20° from the vertical and rooted in the film, 40 spacings tall. Beside
+  // each sheet, 4 spacings out, a detached droplet of 3 × 3 particles at mid-height, which is
+  // not the crown's. At t* = 1 the sheet is 8 spacings thick, at t* = 2 5: the script must
+  // give them back (the lattice puts a layer's count off by a particle or so: ±0.5 Δx), on
+  // both sides, without the droplet.
+  const fs::path d = workDir("sheet_thickness");
+  const double d0 = 2.0e-3, dx = d0 / 25.0, hf = 6 * dx, lean = 20.0 * std::acos(-1.0) / 180.0;
+  const auto frame = [&](double thickness) {
+    sph::ParticleSet p;
+    const double m = 1000.0 * dx * dx;
+    for (int i = -80; i < 80; ++i) {
+      for (int j = 0; j < 6; ++j) p.addFluid({(i + 0.5) * dx, (j + 0.5) * dx, 0}, sph::Vec3::Zero(), m, 1000.0, 1);
+    }
+    for (const double side : {1.0, -1.0}) {
+      const double root = 40 * dx;  // inner face of the sheet at the film's surface
+      const int layers = static_cast<int>(std::lround(thickness / dx));
+      for (int s = 0; s * dx < 40 * dx / std::cos(lean); ++s) {
+        for (int n = 0; n < layers; ++n) {
+          const double along = (s + 0.5) * dx, across = (n + 0.5) * dx;
+          const double x = root + along * std::sin(lean) + across * std::cos(lean);
+          const double y = hf + along * std::cos(lean) - across * std::sin(lean);
+          if (y > hf) p.addFluid({side * x, y, 0}, sph::Vec3::Zero(), m, 1000.0, 0);
+        }
+      }
+      const double xOut = root + 20 * dx * std::tan(lean) + thickness / std::cos(lean) + 4 * dx;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) p.addFluid({side * (xOut + a * dx), hf + (20 + b) * dx, 0}, sph::Vec3::Zero(), m, 1000.0, 0);
+      }
+    }
+    for (int i = -80; i < 80; ++i) p.addWall({(i + 0.5) * dx, -0.5 * dx, 0}, m, 1000.0);
+    return p;
+  };
+  const fs::path table = d / "run";
+  sph::io::SnapshotSeries snaps(table / "snapshots" / "res_res25", sph::io::RunMetadata{"{}"}, sph::Dimension::Two);
+  snaps.write(frame(8 * dx), 0.0, 0);
+  snaps.write(frame(8 * dx), 1.0e-3, 100);
+  snaps.write(frame(5 * dx), 2.0e-3, 200);
+  json ts{{"t_star", json::array({0.0, 1.0, 2.0})}};
+  writeTable(table, json::array({json{{"case", "res_res25"}, {"status", "ok"}, {"dx", dx}, {"D0", d0}, {"h_f", hf},
+                                      {"resolution", 25}, {"time_series", ts}}}));
+  const std::string cmd = kPython + " " + SPH_SHEET_THICKNESS + " " + table.string() + " --csv-tool " +
+                          SPH_SNAPSHOT_CSV + " -o " + (d / "sheet.csv").string();
+  ASSERT_EQ(run(cmd, d / "sheet.txt"), 0) << slurp(d / "sheet.txt");
+  std::ifstream in(d / "sheet.csv");
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("resolution", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u) << slurp(d / "sheet.csv");
+  EXPECT_EQ(rows[0][1], "1");
+  EXPECT_NEAR(std::stod(rows[0][2]), 8.0, 0.5) << slurp(d / "sheet.txt");
+  EXPECT_NEAR(std::stod(rows[0][3]), 8.0 / 25.0, 0.5 / 25.0);
+  EXPECT_EQ(rows[0][4], "2");
+  EXPECT_EQ(rows[1][1], "2");
+  EXPECT_NEAR(std::stod(rows[1][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
+  EXPECT_EQ(rows[1][4], "2");
+}
+#endif
 
 TEST(CampaignReport, ARunLengthStudySaysWhetherTheCrownPeaksAndSplashesAfterTheShorterRun) {
   // Two crowns of a level table (t*_end = 3, still rising at the end) repeated to t*_end = 6

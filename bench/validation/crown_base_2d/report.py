@@ -76,6 +76,27 @@ def observed_order(levels, values):
     return 0.5 * (lo + hi)
 
 
+def sheet_section(csv_file):
+    """The crown sheet's thickness per level and t* (sheet_thickness.py's CSV beside the
+    table), in spacings and in D0; nothing when the CSV is not there (the snapshots it comes
+    from are a separate run: run.sh --sheet)."""
+    if not csv_file.exists():
+        return []
+    rows = [ln.split(",") for ln in csv_file.read_text().splitlines() if ln and not ln.startswith("#")][1:]
+    cells = {(int(r[0]), float(r[1])): (float(r[2]), float(r[3])) for r in rows}
+    levels = sorted({k[0] for k in cells})
+    times = sorted({k[1] for k in cells})
+    md = ["", "## Thickness of the crown sheet (normal to it, median over its height)", "",
+          "From the particle snapshots (`sheet_thickness.py`, the measurement in its header): the main body's "
+          "outermost wall in layers of 2 Δx from 3 Δx above the film to 80 % of the crown's height, its "
+          "area per height, normal to the sheet. In Δx and (in brackets) in D0. The pair force reaches 5 Δx.", "",
+          "| D/Δx | " + " | ".join(f"t* = {t:g}" for t in times) + " |", "| --- |" + " --- |" * len(times)]
+    for L in levels:
+        md.append(f"| {L} | " + " | ".join(
+            f"{cells[(L, t)][0]:.1f} ({cells[(L, t)][1]:.3f})" if (L, t) in cells else "–" for t in times) + " |")
+    return md
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("table", help="sph-batch output folder of crown_base_2d.json")
@@ -154,6 +175,8 @@ def main():
             p = observed_order([c.level for c in three], [R[c.level][k] for c in three])
             cells.append("none" if p is None else f"{p:.2f}")
         md.append("| p | " + " | ".join(cells) + " |")
+
+    md += sheet_section(pathlib.Path(args.table) / "sheet_thickness.csv")
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for c in done:

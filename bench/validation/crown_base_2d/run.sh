@@ -4,7 +4,13 @@
 # skipped by their records, a case in progress resumes from its 10-minute save under the same
 # build), then writes docs/crown_base_2d.md and docs/img/crown_base_2d.png.
 #
-#   bench/validation/crown_base_2d/run.sh [--threads N] [--build DIR]
+#   bench/validation/crown_base_2d/run.sh [--threads N] [--build DIR] [--sheet]
+#
+# --sheet: also measure the crown sheet's thickness. The table run keeps no snapshots (they
+# are 20-140 MB a level), so the batch runs again with --snapshots into snapshots_run/ (local,
+# not committed; resumable the same way, and the same run: same inputs, same code), and
+# sheet_thickness.py writes results/sheet_thickness.csv, which the page then shows. Needs
+# the sph_snapshot_csv program (cmake --build build/release --target sph_snapshot_csv).
 #
 # Cost (measured 2026-12-24, one thread beside a two-thread campaign case): D/dx = 25, 35, 50,
 # 75 in 22 s, 81 s, 349 s and 1 513 s (25 min). It builds nothing: cmake --build build/release
@@ -13,16 +19,24 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
 threads=1
+sheet=0
 build="${SPH_BUILD_DIR:-$root/build/release}"
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --threads) threads="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}"; exit 0 ;;
-    *) echo "crown_base_2d/run.sh: unknown option '$1' (allowed: --threads N, --build DIR)" >&2; exit 2 ;;
+    --sheet) sheet=1; shift ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "crown_base_2d/run.sh: unknown option '$1' (allowed: --threads N, --build DIR, --sheet)" >&2; exit 2 ;;
   esac
 done
 exe="$build/apps/sph-batch"
 [[ -x "$exe" ]] || { echo "crown_base_2d/run.sh: $exe not found; build it first: cmake --build $build --target sph-batch" >&2; exit 1; }
 "$exe" "$here/crown_base_2d.json" -o "$here/results" --threads "$threads"
+if [[ $sheet == 1 ]]; then
+  tool="$build/bench/validation/sph_snapshot_csv"
+  [[ -x "$tool" ]] || { echo "crown_base_2d/run.sh: $tool not found; build it first: cmake --build $build --target sph_snapshot_csv" >&2; exit 1; }
+  "$exe" "$here/crown_base_2d.json" -o "$here/snapshots_run" --threads "$threads" --snapshots
+  /usr/bin/python3 "$here/sheet_thickness.py" "$here/snapshots_run" --csv-tool "$tool" -o "$here/results/sheet_thickness.csv"
+fi
 /usr/bin/python3 "$here/report.py" "$here/results" -o "$root/docs"
