@@ -29,11 +29,13 @@ endfunction()
 function(sph_add_source_fingerprint target namespace symbol)
   cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "PATHS")
   string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
-  # Everything besides the sources that sets the compiled code: the compiler, the build type
-  # and its flags, and the options that add flags (sanitizers) or code paths (OpenMP, MPI).
-  set(extra "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} | ${CMAKE_CXX_FLAGS} | "
-            "${CMAKE_CXX_FLAGS_${_config}} | sanitizers=${SPH_ENABLE_SANITIZERS} openmp=${SPH_ENABLE_OPENMP} "
-            "mpi=${SPH_ENABLE_MPI}")
+  # Everything besides the sources that sets the compiled code: the processor, the compiler,
+  # the build type and its flags, the options that add flags (sanitizers) or code paths
+  # (OpenMP, MPI), and the version of Eigen, whose headers are compiled into the solver. The
+  # other libraries (HDF5, nlohmann-json, MPI) only carry data in and out.
+  set(extra "${CMAKE_SYSTEM_PROCESSOR} | ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} | "
+            "${CMAKE_CXX_FLAGS} | ${CMAKE_CXX_FLAGS_${_config}} | sanitizers=${SPH_ENABLE_SANITIZERS} "
+            "openmp=${SPH_ENABLE_OPENMP} mpi=${SPH_ENABLE_MPI} | Eigen ${Eigen3_VERSION}")
   string(REPLACE ";" "" extra "${extra}")
   list(JOIN arg_PATHS "|" paths)
   set(out "${CMAKE_BINARY_DIR}/generated/${target}_${symbol}.cpp")

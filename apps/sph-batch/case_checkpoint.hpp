@@ -39,8 +39,9 @@ struct PartialCase {
 };
 
 /// The saved state of the case, when `file` exists and was written for this case by a build
-/// with this kBuildFingerprint. Otherwise nothing, and `why` says why a file that exists is not used (another case,
-/// another solver build, unreadable), so the caller starts afresh and says so.
+/// with this kBuildFingerprint. Otherwise nothing, and `why` says why a file that exists is
+/// not used (another case, another solver build, unreadable), so the caller starts afresh and
+/// says so.
 std::optional<PartialCase> loadPartial(const std::filesystem::path& file, const std::string& config, std::string& why);
 
 }  // namespace sph::app
