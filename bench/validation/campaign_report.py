@@ -12,6 +12,9 @@ Reads the outcome tables that sph-batch wrote for the campaign's batch files
                                     held-out errors and the regime map img/campaign_regime_map.png
                                     (section 9, campaign_model.py; MODELS is --models, default OUT/models)
 
+--studies (run-length studies, §7) and --sensitivity (a level case rerun with inputs changed,
+§5) name folders of studies that are shown beside the levels and never judged.
+
     /usr/bin/python3 bench/validation/campaign_report.py \\
         bench/validation/campaign/results/res16 bench/validation/campaign/results/res24 \\
         bench/validation/campaign/results/res32 bench/validation/campaign/results/res40 \\
@@ -519,9 +522,88 @@ def windowed_exponents(fit):
     return out
 
 
+SENSITIVITY_TIMES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)  # t* of the R/D0 columns of a sensitivity table
+
+
+def nearest(t, v, t_star):
+    """v at the frame nearest t_star (NaN where no frame lies within half an output interval of
+    the wet cases, 0.1)."""
+    if len(t) == 0:
+        return math.nan
+    k = int(np.argmin(abs(t - t_star)))
+    return float(v[k]) if abs(t[k] - t_star) <= 0.051 else math.nan
+
+
+def crown_base_at(fit, times):
+    """R/D0 at `times`, from the frames yarin_weiss_fit keeps (crown_radius's): after the base
+    falls or jumps (a droplet landing further out) the "outermost r in the film band" is no
+    longer the crown's, so those frames are NaN, as is every time of a fit that failed."""
+    if isinstance(fit, str):  # too few frames with a crown base
+        return [math.nan for _ in times]
+    return [nearest(fit["t"], fit["r"], ts) for ts in times]
+
+
+def value_cell(v, ref, with_change):
+    """A table cell: v to three places, with its change from ref in brackets when asked and
+    both are finite; "–" for no value."""
+    if not math.isfinite(v):
+        return "–"
+    rel = f" ({100 * (v / ref - 1):+.1f} %)" if with_change and math.isfinite(ref) else ""
+    return f"{v:.3f}{rel}"
+
+
+def sensitivity_table(cases, reference_of, label_of, times=SENSITIVITY_TIMES):
+    """The table of a study that changes one input of a case at a time (the 2-D study's
+    sensitivity.json, the 3-D sensitivity_res24.json): per case R/D0 at `times` with its change
+    from reference_of(case) (None: no change shown), the local exponents of R in YW_WINDOWS,
+    H_c/D0 at t* = 4 and the steps. Returns (markdown lines, {case name: fit})."""
+    fits = {c.name: yarin_weiss_fit(c) for c in cases}
+    md = ["| case | D/Δx | Re | " + " | ".join(f"R/D0 t* = {t:g}" for t in times) + " | "
+          + " | ".join(f"n {lo:g}–{hi:g}" for lo, hi in YW_WINDOWS) + " | H_c/D0 t* = 4 | steps |",
+          "| --- | --- | --- |" + " --- |" * (len(times) + len(YW_WINDOWS) + 2)]
+    for c in cases:
+        base = reference_of(c)
+        R = crown_base_at(fits[c.name], times)
+        refs = crown_base_at(fits[base.name], times) if base is not None else [math.nan] * len(times)
+        cells = [value_cell(v, f, base is not None and base is not c) for v, f in zip(R, refs)]
+        f = fits[c.name]
+        w = [None] * len(YW_WINDOWS) if isinstance(f, str) else windowed_exponents(f)
+        h4 = nearest(c.series["t_star"], c.series["H_c"] / c["D0"], 4.0) if "H_c" in c.series else math.nan
+        md.append(f"| {label_of(c)} | {c.level} | {c['Re']:.0f} | " + " | ".join(cells) + " | "
+                  + " | ".join("–" if x is None else f"{x:.2f}" for x in w)
+                  + f" | {'–' if not math.isfinite(h4) else f'{h4:.3f}'} | {int(c['steps'])} |")
+    return md, fits
+
+
+def record_inputs(c):
+    """The resolved impact inputs of a row's record (DIR/cases/<hash>.json, 'impact'), flattened
+    to dotted names ("numerics.wall_slip"); {} when the record is not there."""
+    rec = pathlib.Path(c.folder) / "cases" / f"{c.row.get('hash')}.json"
+    if not rec.exists():
+        return {}
+
+    def flat(d, head=""):
+        out = {}
+        for k, v in d.items():
+            out.update(flat(v, f"{head}{k}.") if isinstance(v, dict) else {f"{head}{k}": v})
+        return out
+    return flat(json.loads(rec.read_text()).get("impact", {}))
+
+
+def changed_inputs(c, ref):
+    """What a study case changes against its reference, from the two records' inputs (names
+    left out): "numerics.wall_slip = free-slip; liquid.viscosity = 0.00025". None when a record
+    is missing."""
+    a, b = record_inputs(c), record_inputs(ref)
+    if not a or not b:
+        return None
+    keys = sorted(k for k in set(a) | set(b) if not k.endswith("name") and a.get(k) != b.get(k))
+    return "; ".join(f"{k} = {a.get(k, 'default')}" for k in keys) or "none"
+
+
 # ---------------------------------------------------------------------------------------------
 class Report:
-    def __init__(self, folders, levels, out, impact_bin=None, models=None, studies=()):
+    def __init__(self, folders, levels, out, impact_bin=None, models=None, studies=(), sensitivity=()):
         self.levels = list(levels)
         self.out = pathlib.Path(out)
         self.root = ROOT
@@ -558,6 +640,14 @@ class Report:
             rows, meta = read_folder(f)
             if meta is not None:
                 self.studies.append((pathlib.Path(f), rows))
+        # Sensitivity studies: a level case rerun with physical or numerical inputs changed
+        # (sensitivity_res24: the wall's slip, the viscosity, the surface tension), to see what
+        # its crown base answers to; shown in §5, never judged.
+        self.sensitivity = []
+        for f in sensitivity:
+            rows, meta = read_folder(f)
+            if meta is not None:
+                self.sensitivity += [c for c in rows if c.ok and c.wet]
 
     # -- selections ---------------------------------------------------------------------------
     def dry(self, L, theta90=None):
@@ -908,6 +998,58 @@ class Report:
         md += self.windowed_exponent_table()
         md += ["", "![crown radius](img/campaign_crown_radius.png)", ""]
         self.plot_crown_radius()
+        self.crown_base_sensitivity()
+
+    def level_twin(self, c):
+        """The level row with the same inputs as a study row (the same case hash), or None."""
+        return next((o for o in self.cases if o.ok and o.row.get("hash") == c.row.get("hash")), None)
+
+    def crown_base_sensitivity(self):
+        """A level case rerun with inputs changed (bench/validation/campaign/sensitivity_res24.json):
+        its crown base per variant against the level case itself, as the 2-D study's table."""
+        md = self.md
+        md += ["### What the 3-D crown base answers to: a level case with inputs changed", ""]
+        cases = self.sensitivity
+        if not cases:
+            md += ["No 3-D sensitivity study has run (`bench/validation/campaign/sensitivity_res24.json`; "
+                   "`build/release/apps/sph-batch bench/validation/campaign/sensitivity_res24.json -o "
+                   "bench/validation/campaign/results/sensitivity_res24 --threads 2`).", ""]
+            return
+        refs = {c.folder: c for c in cases if self.level_twin(c) is not None}
+
+        def label(c):
+            ref = refs.get(c.folder)
+            if ref is c:
+                return f"reference (the D/Δx = {c.level} level case)"
+            return (changed_inputs(c, ref) if ref is not None else None) or c.name
+
+        md += ["The level case that names the reference (the same inputs, so the same record) and the same case "
+               "with the inputs in the first column changed, each read as §5 reads a case (R = D_base/2, the "
+               "fit's frames); in brackets the change of R from the reference. A diagnostic: the inputs are "
+               "changed to see which one the late base answers to, nothing here is judged.", ""]
+        table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), label)
+        md += table + [""]
+        for c in cases:
+            f = fits[c.name]
+            fit = (f"whole-run fit n = {f['n']:.3f}, C = {f['C']:.3f} against Yarin–Weiss's "
+                   f"{yarin_weiss(c['delta']):.3f} ({pct(f['C'] / yarin_weiss(c['delta']) - 1)})"
+                   if not isinstance(f, str) else f"no fit: {f}")
+            last = " (the last frame)" if c["t_star_H_max"] >= c["t_star_end"] - 1e-6 else ""
+            md.append(f"- {label(c)}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
+                      f"{c['H_c_max'] / c['D0']:.3f} at t* = {c['t_star_H_max']:.2f}{last}.")
+        md += ["", "![crown base sensitivity](img/campaign_crown_base_sensitivity.png)", ""]
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for c in cases:
+            f = fits[c.name]
+            if not isinstance(f, str):
+                ax.loglog(f["t"], f["r"], "-", label=label(c))
+        x = np.array([0.2, 6.0])
+        ax.loglog(x, yarin_weiss(cases[0]["delta"]) * np.sqrt(x), "k--", lw=0.8, label="Yarin–Weiss C √t*")
+        ax.set(xlabel="t*", ylabel="R/D0 (crown base)", title="3-D crown base: a level case with inputs changed")
+        ax.grid(alpha=0.3, which="both")
+        legend(ax, fontsize=6)
+        fig.tight_layout()
+        self.save(fig, "campaign_crown_base_sensitivity.png")
 
     def windowed_exponent_table(self):
         """The local exponents (windowed_exponents) of every fitted case: shown, not judged."""
@@ -1644,6 +1786,7 @@ class Report:
                 "# which runs:",
                 "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32,40,48} \\",
                 "    -o docs/ --levels 16,24,32,40,48 --studies bench/validation/campaign/results/runlength_res24 \\",
+                "    --sensitivity bench/validation/campaign/results/sensitivity_res24 \\",
                 "    --impact-bin build/release/libimpactmodel --models data/models",
                 "```", "",
                 f"Tables read: {', '.join(shown(f) + ('' if p else ' (missing)') for f, p, _ in self.folders)}. "
@@ -1684,9 +1827,12 @@ def main():
                          "(results/runlength_res24); reported in their own subsection, not in the targets")
     ap.add_argument("--models", default=None,
                     help="where the fitted model goes (default OUT/models; run_campaign.sh: data/models)")
+    ap.add_argument("--sensitivity", nargs="*", default=[],
+                    help="sph-batch folders of studies that rerun a level case with inputs changed "
+                         "(results/sensitivity_res24); shown in §5, not in the targets")
     a = ap.parse_args()
     levels = [int(x) for x in a.levels.split(",") if x]
-    Report(a.tables, levels, a.output, a.impact_bin, a.models, a.studies).write()
+    Report(a.tables, levels, a.output, a.impact_bin, a.models, a.studies, a.sensitivity).write()
     print(f"campaign_report: wrote {pathlib.Path(a.output) / 'validation_campaign.md'}")
 
 

@@ -131,8 +131,12 @@ if [ "$run_report" = 1 ]; then
   # reported in their own subsection, beside the levels.
   studies=()
   for s in "$results"/runlength_res*; do [ -d "$s" ] && studies+=("$s"); done
+  # Sensitivity studies (a level case with inputs changed, e.g. sensitivity_res24: the wall's
+  # slip, no surface tension) are shown in §5, beside the crown-radius fits.
+  sensitivity=()
+  for s in "$results"/sensitivity_res*; do [ -d "$s" ] && sensitivity+=("$s"); done
   "$python" "$here/campaign_report.py" "${dirs[@]}" -o "$docs" --levels 16,24,32,40,48 \
-    --studies "${studies[@]}" \
+    --studies "${studies[@]}" --sensitivity "${sensitivity[@]}" \
     --impact-bin "$build/libimpactmodel" \
     --models "$models"
 fi

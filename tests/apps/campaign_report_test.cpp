@@ -51,12 +51,13 @@ std::string slurp(const fs::path& file) {
 }
 
 /// The report on `tables` into `out`, the fitted model into out/models, with this build's
-/// impact-fit and impact-eval.
-int report(const std::vector<fs::path>& tables, const fs::path& out, const fs::path& log) {
+/// impact-fit and impact-eval; `options` are passed on (e.g. --sensitivity DIR).
+int report(const std::vector<fs::path>& tables, const fs::path& out, const fs::path& log,
+           const std::string& options = "") {
   std::string cmd = "\"" + kPython + "\" \"" + kReport + "\"";
   for (const auto& t : tables) cmd += " \"" + t.string() + "\"";
   cmd += " --impact-bin \"" + std::string(SPH_IMPACT_BIN) + "\" --models \"" + (out / "models").string() + "\"";
-  return run(cmd + " -o \"" + out.string() + "\"", log);
+  return run(cmd + " -o \"" + out.string() + "\" " + options, log);
 }
 
 /// The verdict rows of OUT/data/campaign_targets.csv: target, tolerance, resolution, measured,
@@ -554,6 +555,62 @@ TEST(CampaignReport, TheCrownRadiusFitEndsWhereADropletLandsJustAheadOfASlowBase
       << caseLine(md, "## 5.", "wet_water_landed");
   EXPECT_TRUE(contains(caseLine(md, "## 5.", "wet_water_pauses"), "| 59 (0.20–6.00) |"))
       << caseLine(md, "## 5.", "wet_water_pauses");
+}
+
+TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
+  // A 3-D sensitivity study (sensitivity_res24.json): the level case itself (the same hash,
+  // so the same record) and two variants whose crown base is 10 % further out at every frame.
+  // One variant's record names its changed input (a free-slip wall), the other has no record.
+  // The report must take the level case as the reference, name the variant by what its
+  // record changes, give +10.0 % at the t* the fit covers and "–" after the base jumps, and
+  // keep the study out of the level's targets.
+  const fs::path d = workDir("sensitivity_3d");
+  const json level = [] {
+    json c = wetCase("wet_water_U3.5", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+    c["hash"] = "aaaa";
+    c["c0"] = 35.0;
+    c["steps"] = 6000;
+    return c;
+  }();
+  const auto variant = [&](const std::string& name, const std::string& hash, double factor) {
+    json c = level;
+    c["case"] = name;
+    c["hash"] = hash;
+    for (auto& r : c["time_series"]["D_base"])
+      if (!r.is_null()) r = factor * r.get<double>();
+    return c;
+  };
+  writeTable(d / "res16", json::array({level}));
+  writeTable(d / "study", json::array({variant("wet_water_U3.5", "aaaa", 1.0), variant("free_slip_U3.5", "bbbb", 1.1),
+                                       variant("unrecorded_U3.5", "cccc", 1.1)}));
+  fs::create_directories(d / "study" / "cases");
+  const json numerics{{"cfl", 0.2}, {"wall_treatment", "adami-2012"}};
+  json slip = numerics;
+  slip["wall_slip"] = "free-slip";
+  std::ofstream(d / "study" / "cases" / "aaaa.json") << json{{"impact", {{"name", "wet"}, {"numerics", numerics}}}};
+  std::ofstream(d / "study" / "cases" / "bbbb.json") << json{{"impact", {{"name", "free_slip"}, {"numerics", slip}}}};
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt", "--sensitivity \"" + (d / "study").string() + "\""), 0)
+      << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const auto at = md.find("### What the 3-D crown base answers to");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at, md.find("## 6.") - at);
+  // R/D0 = C_YW (t* − 0.1)^½ (wetCase) at t* = 1 and 2; the base jumps at t* = 2.5.
+  const double cyw = sph::yarinWeissCoefficient(0.1);
+  char ref[160], wide[200];
+  std::snprintf(ref, sizeof ref, "| reference (the D/Δx = 16 level case) | 16 | %.0f | %.3f | %.3f | – |",
+                level["Re"].get<double>(), cyw * std::sqrt(0.9), cyw * std::sqrt(1.9));
+  std::snprintf(wide, sizeof wide, "| numerics.wall_slip = free-slip | 16 | %.0f | %.3f (+10.0 %%) | %.3f (+10.0 %%) | – |",
+                level["Re"].get<double>(), 1.1 * cyw * std::sqrt(0.9), 1.1 * cyw * std::sqrt(1.9));
+  EXPECT_TRUE(contains(section, ref)) << section;
+  EXPECT_TRUE(contains(section, wide)) << section;
+  EXPECT_TRUE(contains(section, "| unrecorded_U3.5 | 16 |")) << section;
+  EXPECT_TRUE(fs::exists(d / "docs" / "img" / "campaign_crown_base_sensitivity.png"));
+  // The level's crown-radius rows judge the level case alone: one fitted case, n = 0.5.
+  std::string note;
+  EXPECT_EQ(resultOf(targets(d / "docs"), "crown radius exponent", "16", &note), "pass") << note;
+  const std::string fits = md.substr(md.find("## 5."), at - md.find("## 5."));
+  EXPECT_FALSE(contains(fits, "free_slip_U3.5") || contains(fits, "unrecorded_U3.5")) << fits;
 }
 
 TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDroplet) {

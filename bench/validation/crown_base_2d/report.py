@@ -23,8 +23,6 @@ import math
 import pathlib
 import sys
 
-import numpy as np
-
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 import campaign_report as cr  # noqa: E402
 
@@ -34,32 +32,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 TIMES = (0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
-
-
-def nearest(t, v, t_star):
-    """v at the frame nearest t_star (NaN where no frame lies within half an output interval)."""
-    if len(t) == 0:
-        return math.nan
-    k = int(np.argmin(abs(t - t_star)))
-    return float(v[k]) if abs(t[k] - t_star) <= 0.051 else math.nan
-
-
-def crown_base(fit, times=TIMES):
-    """R/D0 at `times`, from the frames the campaign fits (campaign_report.yarin_weiss_fit, whose
-    frames are crown_radius's): after the base falls or jumps (a droplet landing further out)
-    the "outermost r in the film band" is no longer the crown's, so those frames read "–"."""
-    if isinstance(fit, str):  # too few frames with a crown base
-        return [math.nan for _ in times]
-    return [nearest(fit["t"], fit["r"], ts) for ts in times]
-
-
-def value_cell(v, ref, with_change):
-    """A table cell: v to three places, with its change from ref in brackets when asked and
-    both are finite; "–" for no value."""
-    if not math.isfinite(v):
-        return "–"
-    rel = f" ({100 * (v / ref - 1):+.1f} %)" if with_change and math.isfinite(ref) else ""
-    return f"{v:.3f}{rel}"
 
 
 def observed_order(levels, values):
@@ -85,9 +57,6 @@ def observed_order(levels, values):
     return 0.5 * (lo + hi)
 
 
-SENSITIVITY_TIMES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
-
-
 def sensitivity_section(folder, out):
     """What the late base answers to (sensitivity.json): per variant and level, R/D0 at fixed t*
     with its change from the reference case of that level, the local exponents of R and H_c/D0
@@ -103,28 +72,16 @@ def sensitivity_section(folder, out):
     def variant(c):
         return c.name.rsplit("_res", 1)[0]
 
-    fits = {c.name: cr.yarin_weiss_fit(c) for c in done}
-    R = {c.name: crown_base(fits[c.name], SENSITIVITY_TIMES) for c in done}
     ref = {c.level: c for c in done if variant(c) == "reference"}
     md = ["", "## What the late base answers to: one input changed at a time", "",
           "`bench/validation/crown_base_2d/sensitivity.json` (`run.sh --sensitivity`): the same case with the "
           "viscosity ×¼ and ×4, the sound speed ×2 (c0 = 20 U: a quarter of the compressibility), no surface "
           "tension, no surface tension with the viscosity ×¼ and ×1/16 (both of Yarin–Weiss's assumptions), "
           "and a free-slip wall (`numerics.wall_slip`: no shear from the wall), at D/Δx = 25 and 35. R/D0 as above (the campaign's frames); in brackets the change from the "
-          "reference case of the same level.", "",
-          "| case | D/Δx | Re | " + " | ".join(f"R/D0 t* = {t:g}" for t in SENSITIVITY_TIMES) + " | "
-          + " | ".join(f"n {lo:g}–{hi:g}" for lo, hi in cr.YW_WINDOWS) + " | H_c/D0 t* = 4 | steps |",
-          "| --- | --- | --- |" + " --- |" * (len(SENSITIVITY_TIMES) + len(cr.YW_WINDOWS) + 2)]
-    for c in sorted(done, key=lambda c: (c.level, c["index"])):
-        base = ref.get(c.level)
-        refs = R[base.name] if base is not None else [math.nan] * len(SENSITIVITY_TIMES)
-        cells = [value_cell(v, f, base is not c) for v, f in zip(R[c.name], refs)]
-        f = fits[c.name]
-        w = [None] * len(cr.YW_WINDOWS) if isinstance(f, str) else cr.windowed_exponents(f)
-        h4 = nearest(c.series["t_star"], c.series["H_c"] / c["D0"], 4.0)
-        md.append(f"| {variant(c)} | {c.level} | {c['Re']:.0f} | " + " | ".join(cells) + " | "
-                  + " | ".join("–" if x is None else f"{x:.2f}" for x in w)
-                  + f" | {'–' if not math.isfinite(h4) else f'{h4:.3f}'} | {int(c['steps'])} |")
+          "reference case of the same level.", ""]
+    table, fits = cr.sensitivity_table(sorted(done, key=lambda c: (c.level, c["index"])),
+                                       lambda c: ref.get(c.level), variant)
+    md += table
 
     levels = sorted({c.level for c in done})
     fig, axes = plt.subplots(1, len(levels), figsize=(5 * len(levels), 4), squeeze=False)
@@ -181,8 +138,8 @@ def main():
 
     fits = {c.level: cr.yarin_weiss_fit(c) for c in done}
     finest = done[-1]
-    R = {c.level: crown_base(fits[c.level]) for c in done}
-    H = {c.level: [nearest(c.series["t_star"], c.series["H_c"] / c["D0"], t) for t in TIMES] for c in done}
+    R = {c.level: cr.crown_base_at(fits[c.level], TIMES) for c in done}
+    H = {c.level: [cr.nearest(c.series["t_star"], c.series["H_c"] / c["D0"], t) for t in TIMES] for c in done}
 
     root = pathlib.Path(__file__).resolve().parents[3]
     table = pathlib.Path(args.table).resolve()
@@ -213,7 +170,7 @@ def main():
                "| D/Δx | " + " | ".join(f"t* = {t:g}" for t in TIMES) + " |",
                "| --- |" + " --- |" * len(TIMES)]
         for c in done:
-            cells = [value_cell(v, f, c is not finest) for v, f in zip(table[c.level], table[finest.level])]
+            cells = [cr.value_cell(v, f, c is not finest) for v, f in zip(table[c.level], table[finest.level])]
             md.append(f"| {c.level} | " + " | ".join(cells) + " |")
 
     md += ["", "## Local exponent of R per window of t* (from the first contact)", "",
