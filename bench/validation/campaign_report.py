@@ -1031,9 +1031,18 @@ class Report:
         md += table + [""]
         for c in cases:
             f = fits[c.name]
-            fit = (f"whole-run fit n = {f['n']:.3f}, C = {f['C']:.3f} against Yarin–Weiss's "
-                   f"{yarin_weiss(c['delta']):.3f} ({pct(f['C'] / yarin_weiss(c['delta']) - 1)})"
-                   if not isinstance(f, str) else f"no fit: {f}")
+            if isinstance(f, str):
+                fit = f"no fit: {f}"
+            else:
+                # The §5 tolerances applied to a diagnostic case: does the base follow Yarin–Weiss
+                # when the case meets their assumptions? Shown, not counted among the targets.
+                rn, _ = within(f["n"], YW_EXPONENT, YW_EXPONENT_TOL)
+                rc, dev, _ = within_rel(f["C"], yarin_weiss(c["delta"]), YW_PREFACTOR_TOL)
+                cut = f" (fit to t* = {f['t'][-1]:.2f}, R {f['cut'][1]} at {f['cut'][0]:.2f})" if f["cut"] else ""
+                fit = (f"whole-run fit{cut} n = {f['n']:.3f} ({'inside' if rn == PASS else 'outside'} ½ ± "
+                       f"{YW_EXPONENT_TOL}), C = {f['C']:.3f} against Yarin–Weiss's {yarin_weiss(c['delta']):.3f} at "
+                       f"δ = {c['delta']:.3f}: {pct(dev)} ({'inside' if rc == PASS else 'outside'} "
+                       f"±{100 * YW_PREFACTOR_TOL:.0f} %)")
             last = " (the last frame)" if c["t_star_H_max"] >= c["t_star_end"] - 1e-6 else ""
             md.append(f"- {label(c)}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
                       f"{c['H_c_max'] / c['D0']:.3f} at t* = {c['t_star_H_max']:.2f}{last}.")
@@ -1042,9 +1051,10 @@ class Report:
         for c in cases:
             f = fits[c.name]
             if not isinstance(f, str):
-                ax.loglog(f["t"], f["r"], "-", label=label(c))
+                ax.loglog(f["t"], f["r"], "-", label=f"D/Δx = {c.level}: {label(c)}")
         x = np.array([0.2, 6.0])
-        ax.loglog(x, yarin_weiss(cases[0]["delta"]) * np.sqrt(x), "k--", lw=0.8, label="Yarin–Weiss C √t*")
+        for delta, style in zip(sorted({round(c["delta"], 3) for c in cases}), ("k--", "k:", "k-.")):
+            ax.loglog(x, yarin_weiss(delta) * np.sqrt(x), style, lw=0.8, label=f"Yarin–Weiss C √t*, δ = {delta:.3f}")
         ax.set(xlabel="t*", ylabel="R/D0 (crown base)", title="3-D crown base: a level case with inputs changed")
         ax.grid(alpha=0.3, which="both")
         legend(ax, fontsize=6)

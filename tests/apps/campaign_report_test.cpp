@@ -605,6 +605,12 @@ TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
   EXPECT_TRUE(contains(section, ref)) << section;
   EXPECT_TRUE(contains(section, wide)) << section;
   EXPECT_TRUE(contains(section, "| unrecorded_U3.5 | 16 |")) << section;
+  // The §5 tolerances, applied to each variant and shown: a base 10 % wide keeps n = ½ and
+  // is inside ±15 % of C_YW.
+  EXPECT_TRUE(contains(section, "- numerics.wall_slip = free-slip: whole-run fit (fit to t* = 2.40, R jumps at 2.50) "
+                                "n = 0.500 (inside ½ ± 0.05)"))
+      << section;
+  EXPECT_TRUE(contains(section, ": +10.0 % (inside ±15 %)")) << section;
   EXPECT_TRUE(fs::exists(d / "docs" / "img" / "campaign_crown_base_sensitivity.png"));
   // The level's crown-radius rows judge the level case alone: one fitted case, n = 0.5.
   std::string note;
