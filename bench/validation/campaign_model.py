@@ -240,8 +240,15 @@ class ModelSection:
                 "--points", rel(self.side / "points.csv", self.root), "--folds", "0"]
         if self.held:
             args += ["--hold-out", ",".join(c.name for c in self.held)]
+        before = self.model_path.read_text() if self.model_path.exists() else None
         self.log = self.run(args, "impact-fit")
         self.spec = json.loads(self.model_path.read_text())
+        if before is not None and same_fit(json.loads(before), self.spec):
+            # The same fit from the same table: keep the committed file, whose generator block
+            # (the fitting build and the time) is then still true, so a report regenerated on
+            # unchanged records leaves the model byte for byte as it was.
+            self.model_path.write_text(before)
+            self.spec = json.loads(before)
         # One committed campaign model: the file (and side folder) of a coarser level fitted
         # before goes once the level fitted moves up.
         for old in self.models.glob("dropwall_fit_campaign_res*.json"):
@@ -627,6 +634,12 @@ class ModelSection:
             md.insert(2, "No fitted model yet: the map shows the reference models only.")
             md.insert(3, "")
         return md
+
+
+def same_fit(a, b):
+    """Two model files hold the same fit: equal apart from their generator block (which build
+    wrote them, and when)."""
+    return {k: v for k, v in a.items() if k != "generator"} == {k: v for k, v in b.items() if k != "generator"}
 
 
 def short_label(lab):

@@ -1023,10 +1023,11 @@ class Report:
                 return f"reference (the D/Δx = {c.level} level case)"
             return (changed_inputs(c, ref) if ref is not None else None) or c.name
 
-        md += ["The level case that names the reference (the same inputs, so the same record) and the same case "
-               "with the inputs in the first column changed, each read as §5 reads a case (R = D_base/2, the "
-               "fit's frames); in brackets the change of R from the reference. A diagnostic: the inputs are "
-               "changed to see which one the late base answers to, nothing here is judged.", ""]
+        md += ["Each study reruns one case of a level. The reference is the level case itself (the same inputs "
+               "and hash, so the same record); the other rows change the inputs named in the first column. Each "
+               "is read as §5 reads a case (R = D_base/2, the fit's frames); in brackets the change of R from "
+               "the reference. A diagnostic: the inputs are changed to see which one the late base answers to, "
+               "and nothing here is counted among the targets.", ""]
         table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), label)
         md += table + [""]
         for c in cases:

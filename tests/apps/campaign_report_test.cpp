@@ -963,6 +963,21 @@ TEST(CampaignReport, TheImpactModelIsFittedOnTheTableWithAFifthHeldOutAndMapped)
   EXPECT_TRUE(contains(md, "img/campaign_regime_map.png"));
   ASSERT_TRUE(fs::exists(d / "docs" / "img" / "campaign_regime_map.png"));
   EXPECT_GT(fs::file_size(d / "docs" / "img" / "campaign_regime_map.png"), 20000u);
+
+  // The report run again on the same tables fits the same model, so it keeps the file it
+  // finds, generator block and all (a committed model then changes only with its fit); a file
+  // whose fit differs is replaced.
+  json stale = spec;
+  stale["generator"]["created"] = "2000-01-01T00:00:00Z";
+  std::ofstream(model) << stale.dump(2);
+  const std::string kept = slurp(model);
+  ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "again.txt"), 0) << slurp(d / "again.txt");
+  EXPECT_EQ(slurp(model), kept);
+  stale["description"] = "another fit";
+  std::ofstream(model) << stale.dump(2);
+  ASSERT_EQ(report({d / "res16", d / "res24"}, d / "docs", d / "third.txt"), 0) << slurp(d / "third.txt");
+  EXPECT_EQ(json::parse(slurp(model))["description"], spec["description"]);
+  EXPECT_NE(json::parse(slurp(model))["generator"]["created"], "2000-01-01T00:00:00Z");
 }
 
 TEST(CampaignReport, CorrelationsThatDisagreeWithTheSolversStopTheReport) {
