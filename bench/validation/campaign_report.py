@@ -556,17 +556,18 @@ def sensitivity_table(cases, reference_of, label_of, times=SENSITIVITY_TIMES):
     """The table of a study that changes one input of a case at a time (the 2-D study's
     sensitivity.json, the 3-D sensitivity_res24.json): per case R/D0 at `times` with its change
     from reference_of(case) (None: no change shown), the local exponents of R in YW_WINDOWS,
-    H_c/D0 at t* = 4 and the steps. Returns (markdown lines, {case name: fit})."""
-    fits = {c.name: yarin_weiss_fit(c) for c in cases}
+    H_c/D0 at t* = 4 and the steps. Returns (markdown lines, {case: fit}); keyed by the case, not
+    its name, since studies at two levels repeat the same case names."""
+    fits = {c: yarin_weiss_fit(c) for c in cases}
     md = ["| case | D/Δx | Re | " + " | ".join(f"R/D0 t* = {t:g}" for t in times) + " | "
           + " | ".join(f"n {lo:g}–{hi:g}" for lo, hi in YW_WINDOWS) + " | H_c/D0 t* = 4 | steps |",
           "| --- | --- | --- |" + " --- |" * (len(times) + len(YW_WINDOWS) + 2)]
     for c in cases:
         base = reference_of(c)
-        R = crown_base_at(fits[c.name], times)
-        refs = crown_base_at(fits[base.name], times) if base is not None else [math.nan] * len(times)
+        R = crown_base_at(fits[c], times)
+        refs = crown_base_at(fits[base], times) if base is not None else [math.nan] * len(times)
         cells = [value_cell(v, f, base is not None and base is not c) for v, f in zip(R, refs)]
-        f = fits[c.name]
+        f = fits[c]
         w = [None] * len(YW_WINDOWS) if isinstance(f, str) else windowed_exponents(f)
         h4 = nearest(c.series["t_star"], c.series["H_c"] / c["D0"], 4.0) if "H_c" in c.series else math.nan
         md.append(f"| {label_of(c)} | {c.level} | {c['Re']:.0f} | " + " | ".join(cells) + " | "
@@ -1031,7 +1032,7 @@ class Report:
         table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), label)
         md += table + [""]
         for c in cases:
-            f = fits[c.name]
+            f = fits[c]
             if isinstance(f, str):
                 fit = f"no fit: {f}"
             else:
@@ -1050,7 +1051,7 @@ class Report:
         md += ["", "![crown base sensitivity](img/campaign_crown_base_sensitivity.png)", ""]
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for c in cases:
-            f = fits[c.name]
+            f = fits[c]
             if not isinstance(f, str):
                 ax.loglog(f["t"], f["r"], "-", label=f"D/Δx = {c.level}: {label(c)}")
         x = np.array([0.2, 6.0])
@@ -1797,7 +1798,7 @@ class Report:
                 "# which runs:",
                 "/usr/bin/python3 bench/validation/campaign_report.py bench/validation/campaign/results/res{16,24,32,40,48} \\",
                 "    -o docs/ --levels 16,24,32,40,48 --studies bench/validation/campaign/results/runlength_res24 \\",
-                "    --sensitivity bench/validation/campaign/results/sensitivity_res24 \\",
+                "    --sensitivity bench/validation/campaign/results/sensitivity_res24 bench/validation/campaign/results/sensitivity_res32 \\",
                 "    --impact-bin build/release/libimpactmodel --models data/models",
                 "```", "",
                 f"Tables read: {', '.join(shown(f) + ('' if p else ' (missing)') for f, p, _ in self.folders)}. "

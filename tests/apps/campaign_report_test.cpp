@@ -589,7 +589,15 @@ TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
   slip["wall_slip"] = "free-slip";
   std::ofstream(d / "study" / "cases" / "aaaa.json") << json{{"impact", {{"name", "wet"}, {"numerics", numerics}}}};
   std::ofstream(d / "study" / "cases" / "bbbb.json") << json{{"impact", {{"name", "free_slip"}, {"numerics", slip}}}};
-  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt", "--sensitivity \"" + (d / "study").string() + "\""), 0)
+  // A second study of the same case, with the same case names (as sensitivity_res24 and
+  // sensitivity_res32 are): each row must be read against its own folder's reference.
+  writeTable(d / "study2", json::array({variant("wet_water_U3.5", "aaaa", 1.0), variant("free_slip_U3.5", "dddd", 1.2)}));
+  fs::create_directories(d / "study2" / "cases");
+  fs::copy_file(d / "study" / "cases" / "aaaa.json", d / "study2" / "cases" / "aaaa.json");
+  fs::copy_file(d / "study" / "cases" / "bbbb.json", d / "study2" / "cases" / "dddd.json");
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt",
+                   "--sensitivity \"" + (d / "study").string() + "\" \"" + (d / "study2").string() + "\""),
+            0)
       << slurp(d / "report.txt");
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   const auto at = md.find("### What the 3-D crown base answers to");
@@ -604,6 +612,7 @@ TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
                 level["Re"].get<double>(), 1.1 * cyw * std::sqrt(0.9), 1.1 * cyw * std::sqrt(1.9));
   EXPECT_TRUE(contains(section, ref)) << section;
   EXPECT_TRUE(contains(section, wide)) << section;
+  EXPECT_TRUE(contains(section, "(+20.0 %) | – |")) << section;
   EXPECT_TRUE(contains(section, "| unrecorded_U3.5 | 16 |")) << section;
   // The §5 tolerances, applied to each variant and shown: a base 10 % wide keeps n = ½ and
   // is inside ±15 % of C_YW.

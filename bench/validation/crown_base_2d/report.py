@@ -87,7 +87,7 @@ def sensitivity_section(folder, out):
     fig, axes = plt.subplots(1, len(levels), figsize=(5 * len(levels), 4), squeeze=False)
     for ax, L in zip(axes[0], levels):
         for c in (c for c in done if c.level == L):
-            f = fits[c.name]
+            f = fits[c]
             if not isinstance(f, str):
                 ax.plot(f["t"], f["r"], label=variant(c))
         ax.set(xlabel="t*", ylabel="R/D0 (crown base)", title=f"2-D, D/Δx = {L}: one input changed")
