@@ -1018,18 +1018,18 @@ class Report:
             return
         refs = {c.folder: c for c in cases if self.level_twin(c) is not None}
 
-        def label(c):
+        def name(c):
             ref = refs.get(c.folder)
             if ref is c:
                 return f"reference (the D/Δx = {c.level} level case)"
             return (changed_inputs(c, ref) if ref is not None else None) or c.name
-
+        labels = {c: name(c) for c in cases}  # changed_inputs reads two records: once per case
         md += ["Each study reruns one case of a level. The reference is the level case itself (the same inputs "
                "and hash, so the same record); the other rows change the inputs named in the first column. Each "
                "is read as §5 reads a case (R = D_base/2, the fit's frames); in brackets the change of R from "
                "the reference. A diagnostic: the inputs are changed to see which one the late base answers to, "
                "and nothing here is counted among the targets.", ""]
-        table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), label)
+        table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), labels.get)
         md += table + [""]
         for c in cases:
             f = fits[c]
@@ -1046,14 +1046,14 @@ class Report:
                        f"δ = {c['delta']:.3f}: {pct(dev)} ({'inside' if rc == PASS else 'outside'} "
                        f"±{100 * YW_PREFACTOR_TOL:.0f} %)")
             last = " (the last frame)" if c["t_star_H_max"] >= c["t_star_end"] - 1e-6 else ""
-            md.append(f"- {label(c)}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
+            md.append(f"- {labels[c]}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
                       f"{c['H_c_max'] / c['D0']:.3f} at t* = {c['t_star_H_max']:.2f}{last}.")
         md += ["", "![crown base sensitivity](img/campaign_crown_base_sensitivity.png)", ""]
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for c in cases:
             f = fits[c]
             if not isinstance(f, str):
-                ax.loglog(f["t"], f["r"], "-", label=f"D/Δx = {c.level}: {label(c)}")
+                ax.loglog(f["t"], f["r"], "-", label=f"D/Δx = {c.level}: {labels[c]}")
         x = np.array([0.2, 6.0])
         for delta, style in zip(sorted({round(c["delta"], 3) for c in cases}), ("k--", "k:", "k-.")):
             ax.loglog(x, yarin_weiss(delta) * np.sqrt(x), style, lw=0.8, label=f"Yarin–Weiss C √t*, δ = {delta:.3f}")
