@@ -1006,8 +1006,9 @@ class Report:
         return next((o for o in self.cases if o.ok and o.row.get("hash") == c.row.get("hash")), None)
 
     def crown_base_sensitivity(self):
-        """A level case rerun with inputs changed (bench/validation/campaign/sensitivity_res24.json):
-        its crown base per variant against the level case itself, as the 2-D study's table."""
+        """A level case rerun with inputs changed (bench/validation/campaign/sensitivity_res24.json,
+        sensitivity_res32.json): its crown base per variant against the level case itself, one
+        reference per study folder, in the 2-D study's table (sensitivity_table)."""
         md = self.md
         md += ["### What the 3-D crown base answers to: a level case with inputs changed", ""]
         cases = self.sensitivity
