@@ -112,14 +112,29 @@ def roisman(we, re):
     return 0.87 * re ** 0.2 - 0.40 * re ** 0.4 / math.sqrt(we)
 
 
+def slope_bound(x, lower_bound):
+    """Which way the true least-squares slope of y over x can lie from the measured one when
+    y_i is only a lower bound where lower_bound[i] (a maximum not yet reached at t*_end). The
+    slope is sum_i (x_i - mean x) y_i / sum_i (x_i - mean x)^2, so raising y_i raises it when
+    x_i is above the mean and lowers it below. "≥": every bound lies above the mean, the true
+    slope is at least the measured one; "≤": every bound below, at most; "?": bounds on both
+    sides; "": no bound that moves the slope (none, or only at the mean)."""
+    x = np.asarray(x, float)
+    side = x[np.asarray(lower_bound, bool)] - x.mean()
+    side = side[np.abs(side) > 1e-9 * max(1.0, float(np.abs(x).max()))]
+    if side.size == 0:
+        return ""
+    return "≥" if (side > 0).all() else "≤" if (side < 0).all() else "?"
+
+
 def theta_trend_verdict(theta_rad, lower_bound, slope, ratio):
     """(result, note, relation) of the θ-trend target for a least-squares slope of β_max over
     θ and its ratio to Pasandideh-Fard's (negative) slope. lower_bound[i]: β_max at θ_i is a
-    lower bound (β still growing at t*_end). Raising β at θ_i changes the slope by a multiple of
-    θ_i − mean(θ): more negative below the mean, less negative above. When every bound lies on
-    one side the true slope is bounded on one side, so the true ratio is ≥ (below) or ≤ (above)
-    the measured one (the reference slope is negative); a verdict that bound could overturn is
-    undetermined, one it cannot stands. relation: "≥", "≤", "?" (bounds on both sides) or ""."""
+    lower bound (β still growing at t*_end). slope_bound() says which way the true slope lies;
+    the reference slope is negative, so a true slope ≤ the measured one (bounds below the mean
+    angle) is a true ratio ≥ the measured one, and the other way round. A verdict that bound
+    could overturn is undetermined, one it cannot stands. relation: "≥", "≤", "?" (bounds on
+    both sides) or ""."""
     theta = np.asarray(theta_rad, float)
     bounds = np.asarray(lower_bound, bool)
     lo, hi = 1 / THETA_SIZE_FACTOR, THETA_SIZE_FACTOR
@@ -129,22 +144,17 @@ def theta_trend_verdict(theta_rad, lower_bound, slope, ratio):
         res, note = PASS, ""
     else:
         res, note = FAIL, f"slope {ratio:.2f}× Pasandideh-Fard's"
-    if not bounds.any():
-        return res, note, ""
-    side = theta[bounds] - theta.mean()
-    side = side[np.abs(side) > 1e-9]  # a bound at the mean angle does not move the slope
-    if side.size == 0:
+    rel = {"≤": "≥", "≥": "≤", "?": "?", "": ""}[slope_bound(theta, bounds)]
+    if not rel:
         return res, note, ""
     angles = ", ".join(f"{np.degrees(t):g}" for t in theta[bounds])
     why = f"β_max at θ = {angles}° is a lower bound"
-    if (side < 0).all():      # the true slope is steeper: the true ratio is at least the measured one
+    if rel == "≥":      # the true slope is steeper: the true ratio is at least the measured one
         stands = res == FAIL and ratio > hi
-        rel = "≥"
-    elif (side > 0).all():    # the true slope is flatter: the true ratio is at most the measured one
+    elif rel == "≤":    # the true slope is flatter: the true ratio is at most the measured one
         stands = res == FAIL and (slope >= 0 or ratio < lo)
-        rel = "≤"
     else:
-        stands, rel = False, "?"
+        stands = False
     if stands:
         return res, f"{note}; {why}, which can only take the ratio further out", rel
     return "undetermined", f"{why} (true ratio {rel} {ratio:.2f}); the case needs a longer run", rel
@@ -1226,8 +1236,10 @@ class Report:
                "Target (the seed paper; Cossali et al. 2004): H_c,max and t*_Hmax both rise with the impact speed. "
                "Measured: the least-squares slopes of H_c,max/D0 and t*_Hmax against U over the cases with a crown "
                "(at least 3); pass when both are positive. A maximum at the last frame (t*_Hmax = t*_end) is a "
-               "lower bound and is marked ≥; with one in the series the slopes are not judged (undetermined: "
-               "the crown was still rising, the case needs a longer run); † marks a maximum reached after the crown-base series jumped "
+               "lower bound on both and is marked ≥. Raising a value at a U above the cases' mean can only "
+               "steepen a least-squares slope, and below the mean only flatten it; so a positive slope stands when "
+               "every bound lies above the mean U, a non-positive one when every bound lies below, and any other "
+               "verdict is undetermined (the crown was still rising, the case needs a longer run); † marks a maximum reached after the crown-base series jumped "
                "(section 5), i.e. possibly set by splashed liquid that landed on the film rather than by the "
                "crown (outcomes.md counts any main-body liquid above the film at r > D0/2 as crown).", "",
                "| liquid | film h_f/D | D/Δx | U [m/s]: H_c,max/D0 @ t*_Hmax | slope H [s/m] | slope t* [s/m] | result |",
@@ -1258,16 +1270,28 @@ class Report:
                 res = PASS if sh > 0 and st > 0 else FAIL
                 note = "" if res == PASS else ", ".join(
                     s for s, bad in (("H_c,max does not rise", sh <= 0), ("t*_Hmax does not rise", st <= 0)) if bad)
-                # A maximum at the last frame is only a lower bound on H_c,max and on t*_Hmax: with
-                # one of those the slopes say nothing about the maxima (the crown was still rising).
-                censored = [c for c in ran if c["t_star_H_max"] >= c["t_star_end"] - 1e-6]
-                if censored:
-                    res = "undetermined"
-                    ends = ", ".join(sorted({f"{c['t_star_end']:g}" for c in censored}))
-                    note = (f"H_c still rising at t*_end in {len(censored)} of {len(ran)} crown cases "
-                            f"(t*_end = {ends}): their "
-                            f"maxima and times are lower bounds, so the slopes are not judged; the cases need "
-                            f"longer runs")
+                # A maximum at the last frame is only a lower bound on H_c,max and on t*_Hmax (the
+                # crown was still rising). slope_bound() says which way the true slopes can lie:
+                # with every bound above the mean U they can only be steeper, so a positive
+                # measured slope stands; with every bound below, only flatter, so a non-positive
+                # one stands; any other verdict is undetermined.
+                censored = [c["t_star_H_max"] >= c["t_star_end"] - 1e-6 for c in ran]
+                rel = slope_bound(u, censored)
+                if rel:
+                    stands = (res == PASS and rel == "≥") or (res == FAIL and rel == "≤")
+                    bounded = [c for c, b in zip(ran, censored) if b]
+                    ends = ", ".join(sorted({f"{c['t_star_end']:.3g}" for c in bounded}))
+                    speeds = ", ".join(f"{c['U']:.3g}" for c in bounded)
+                    why = (f"H_c still rising at t*_end = {ends} at U = {speeds} m/s "
+                           f"({'above' if rel == '≥' else 'below' if rel == '≤' else 'on both sides of'} the mean "
+                           f"U = {u.mean():.3g} m/s): their maxima and times are lower bounds")
+                    if stands:
+                        note = (note + "; " if note else "") + (
+                            f"{why}, which can only make the true slopes {'steeper' if rel == '≥' else 'flatter'}")
+                    else:
+                        res = "undetermined"
+                        way = {"≥": "steeper", "≤": "flatter"}.get(rel, "either way")
+                        note = f"{why}, so the true slopes may be {way}; the cases need longer runs"
                 if missing:
                     res = "incomplete" if res == PASS else res
                     note = (note + "; " if note else "") + "; ".join(missing)

@@ -455,8 +455,9 @@ TEST(CampaignReport, ThetaTrendBoundsItsSlopeRatioWhenSomeMaximaAreLowerBounds) 
 TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermined) {
   // The same water series, but no case splashes and every crown is still rising when the run
   // ends (t*_Hmax = t*_end, as in the campaign's D/dx = 24 crowns at t*_end = 3): the maxima
-  // are lower bounds, so the report must not judge the slopes, and the onset miss (no splash
-  // up to K = 4320, 87 % above K_c) must name the run length among its causes.
+  // are lower bounds on both sides of the mean U, so the report must not judge the slopes, and
+  // the onset miss (no splash up to K = 4320, 87 % above K_c) must name the run length among
+  // its causes.
   const fs::path d = workDir("censored");
   json cases = json::array();
   for (double we : {150.0, 200.0, 230.0, 300.0, 400.0}) {
@@ -469,12 +470,59 @@ TEST(CampaignReport, CrownMaximaAtTheLastFrameLeaveTheCrownHeightTargetUndetermi
   const auto t = targets(d / "docs");
   std::string note;
   EXPECT_EQ(resultOf(t, "H_c,max and t*_Hmax rise with U (water", "16", &note), "undetermined") << note;
-  EXPECT_TRUE(contains(note, "H_c still rising at t*_end in 5 of 5 crown cases")) << note;
+  EXPECT_TRUE(contains(note, "(on both sides of the mean U = 3.01 m/s)")) << note;
+  EXPECT_TRUE(contains(note, "so the true slopes may be either way")) << note;
   EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water, h_f/D = 0.1", "16", &note), "FAIL") << note;
   const std::string md = slurp(d / "docs" / "validation_campaign.md");
   EXPECT_TRUE(contains(md, "- water, h_f/D = 0.1, D/Δx = 16: run length: the crown was still rising at the last "
                            "frame (t*_end = 3) in 5 of 5 crown cases"))
       << md;
+}
+
+TEST(CampaignReport, ACrownHeightVerdictThatItsLowerBoundsCannotOverturnStands) {
+  // A least-squares slope is sum (U_i - mean U) y_i / sum (U_i - mean U)^2: a maximum that is
+  // only a lower bound (the crown still rising at t*_end) can only steepen the slope when its
+  // U is above the mean, and only flatten it below. Five crowns at U = 2.34 ... 3.82 m/s
+  // (mean 3.01): H_c,max and t*_Hmax rise with U in the first three tables, fall in the last.
+  struct Series {
+    const char* name;
+    std::vector<int> bounded;  // which of the five speeds are still rising at t*_end
+    bool falling;              // H_c,max and t*_Hmax fall with U
+    const char* result;
+    const char* why;
+  };
+  const std::vector<Series> series{
+      {"above", {3, 4}, false, "pass", "(above the mean U = 3.01 m/s): their maxima and times are lower bounds, "
+                                       "which can only make the true slopes steeper"},
+      {"below", {0}, false, "undetermined", "(below the mean U = 3.01 m/s): their maxima and times are lower bounds, "
+                                            "so the true slopes may be flatter; the cases need longer runs"},
+      {"none", {}, false, "pass", ""},
+      {"falling", {0, 1}, true, "FAIL", "H_c,max does not rise, t*_Hmax does not rise; H_c still rising at "
+                                        "t*_end = 1.65, 1.83 at U = 2.34, 2.7 m/s (below the mean U = 3.01 m/s)"},
+  };
+  const double wes[] = {150.0, 200.0, 230.0, 300.0, 400.0};
+  for (const Series& s : series) {
+    const fs::path d = workDir(std::string("bounds_") + s.name);
+    json cases = json::array();
+    for (int i = 0; i < 5; ++i) {
+      json c = wetCase("wet_water_We" + std::to_string(int(wes[i])), "water", 998, 1.0e-3, 0.0728, wes[i], 1.0e9);
+      const double u = c["U"];
+      if (s.falling) {
+        c["H_c_max"] = 0.3 * 2.0e-3 * (6.0 - u);
+        c["t_star_H_max"] = 0.5 * (6.0 - u);
+      }
+      // A bounded case ends at the frame of its maximum; the others run on to t* = 6.
+      const bool bounded = std::find(s.bounded.begin(), s.bounded.end(), i) != s.bounded.end();
+      c["t_star_end"] = bounded ? c["t_star_H_max"].get<double>() : 6.0;
+      cases.push_back(c);
+    }
+    writeTable(d / "res16", cases);
+    ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+    std::string note;
+    EXPECT_EQ(resultOf(targets(d / "docs"), "H_c,max and t*_Hmax rise with U (water", "16", &note), s.result)
+        << s.name << ": " << note;
+    EXPECT_TRUE(contains(note, s.why)) << s.name << ": " << note;
+  }
 }
 
 TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
