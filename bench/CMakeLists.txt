@@ -20,6 +20,6 @@ sph_add_report(sph_dry_spread_study validation/dry_spread_study.cpp)
 sph_add_report(sph_wall_penetration_study validation/wall_penetration_study.cpp)
 sph_add_report(sph_film_at_rest validation/film_at_rest.cpp)
 # A particle snapshot as CSV, for post-processing scripts that have numpy but no HDF5 binding
-# (bench/validation/crown_base_2d/sheet_thickness.py).
+# (bench/validation/sheet_thickness.py).
 sph_add_report(sph_snapshot_csv validation/snapshot_to_csv.cpp)
 target_link_libraries(sph_snapshot_csv PRIVATE sph::io)

@@ -60,7 +60,7 @@ target_compile_definitions(campaign_report_test PRIVATE
 if(SPH_BUILD_BENCH)
   target_compile_definitions(campaign_report_test PRIVATE
     SPH_SNAPSHOT_CSV="$<TARGET_FILE:sph_snapshot_csv>"
-    SPH_SHEET_THICKNESS="${PROJECT_SOURCE_DIR}/bench/validation/crown_base_2d/sheet_thickness.py")
+    SPH_SHEET_THICKNESS="${PROJECT_SOURCE_DIR}/bench/validation/sheet_thickness.py")
   add_dependencies(campaign_report_test sph_snapshot_csv)
 endif()
 # Section 9 of the report fits the impact model with impact-fit and maps it with impact-eval.

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "impactmodel/correlations/correlations.hpp"
+#include "sph/io/checkpoint.hpp"
 #include "sph/io/snapshot_writer.hpp"
 #include "sph/particles/particle_set.hpp"
 #include "sph/simulation/impact_case.hpp"
@@ -746,7 +747,7 @@ TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDropl
 
 #ifdef SPH_SNAPSHOT_CSV
 TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) {
-  // bench/validation/crown_base_2d/sheet_thickness.py on snapshots built here: a film 6
+  // bench/validation/sheet_thickness.py on snapshots built here: a film 6
   // spacings thick on a wall, and on each side a straight sheet of known normal thickness T,
   // leaning outwards by 20° from the vertical and rooted in the film, 40 spacings tall. Beside
   // each sheet, 4 spacings out, a detached droplet of 3 × 3 particles at mid-height, which is
@@ -809,6 +810,91 @@ TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) 
   EXPECT_EQ(rows[1][1], "2");
   EXPECT_NEAR(std::stod(rows[1][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
   EXPECT_EQ(rows[1][4], "2");
+}
+
+TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInProgress) {
+  // bench/validation/sheet_thickness.py --record on two checkpoints (the 10-minute saves of a
+  // case in progress) built here: a quarter domain between mirror planes (x, y > 0), a film 6
+  // spacings thick on a wall, and a conical crown wall of known normal thickness T rooted in
+  // it at r = 40 spacings, leaning outwards by 20° and 40 spacings tall, on the lattice (each
+  // particle Δx³ of liquid); beyond it, 4 spacings out, a detached droplet of 3 × 3 × 3
+  // particles at mid-height. T = 8 spacings at t* = 1 and 5 at t* = 2, each file read at the
+  // frame of the record whose time it holds: the script must give T back (the lattice
+  // counts a layer's cells to about a particle per spacing of length: ±0.5 Δx), without the
+  // droplet, and skip a file whose time is no frame of the record.
+  const fs::path d = workDir("sheet_thickness_3d");
+  const double d0 = 2.0e-3, dx = d0 / 32.0, hf = 6 * dx, u = 2.0, lean = 20.0 * std::acos(-1.0) / 180.0;
+  const double m = 1000.0 * dx * dx * dx;
+  const auto frame = [&](double thickness) {
+    sph::ParticleSet p;
+    const double root = 40 * dx, height = 40 * dx;
+    for (int i = 0; i < 70; ++i) {
+      for (int j = 0; j < 70; ++j) {
+        for (int k = 0; k < 6 + 40; ++k) {
+          const sph::Vec3 x{(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx};
+          const double r = std::hypot(x.x(), x.y()), above = x.z() - hf;
+          const double inner = root + above * std::tan(lean);
+          const bool film = x.z() < hf, wall = above > 0 && above < height && r >= inner &&
+                                                r < inner + thickness / std::cos(lean);
+          if (film || wall) p.addFluid(x, sph::Vec3::Zero(), m, 1000.0, film ? 1 : 0);
+        }
+      }
+    }
+    const double rOut = root + 20 * dx * std::tan(lean) + thickness / std::cos(lean) + 4 * dx;
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) {
+        for (int c = 0; c < 3; ++c) {
+          const double r = rOut + a * dx, phi = 0.25 * std::acos(-1.0) + b * dx / rOut;
+          p.addFluid({r * std::cos(phi), r * std::sin(phi), hf + (20 + c) * dx}, sph::Vec3::Zero(), m, 1000.0, 0);
+        }
+      }
+    }
+    for (int i = 0; i < 70; ++i) {
+      for (int j = 0; j < 70; ++j) p.addWall({(i + 0.5) * dx, (j + 0.5) * dx, -0.5 * dx}, m, 1000.0);
+    }
+    return p;
+  };
+  // The record: frames every 0.5 t* from the first (t[0] < 0: the drop falls through its gap
+  // first, and a file holds the time since the first frame).
+  const double t0 = -0.1 * d0 / u;
+  json ts{{"t", json::array()}, {"t_star", json::array()}};
+  for (int k = 0; k <= 5; ++k) {
+    ts["t_star"].push_back(-0.1 + 0.5 * k);
+    ts["t"].push_back(t0 + 0.5 * k * d0 / u);
+  }
+  const json record{{"row", {{"case", "wet_3d"}, {"dx", dx}, {"D0", d0}, {"h_f", hf}, {"U", u}, {"dimension", 3},
+                             {"resolution", 32}}},
+                    {"impact", {{"symmetry", "mirror"}}},
+                    {"time_series", ts}};
+  std::ofstream(d / "record.json") << record.dump(1);
+  const auto at = [&](double tStar) { return tStar * d0 / u - t0; };  // a file's time
+  sph::io::writeCheckpoint(d / "save_a.h5", frame(5 * dx), at(1.9), 900, "{}");
+  sph::io::writeCheckpoint(d / "save_b.h5", frame(8 * dx), at(0.9), 400, "{}");
+  sph::io::writeCheckpoint(d / "save_c.h5", frame(8 * dx), at(1.15), 500, "{}");  // between frames
+  const std::string cmd = kPython + " " + SPH_SHEET_THICKNESS + " --record " + (d / "record.json").string() + " " +
+                          (d / "save_a.h5").string() + " " + (d / "save_b.h5").string() + " " +
+                          (d / "save_c.h5").string() + " --csv-tool " + SPH_SNAPSHOT_CSV + " -o " +
+                          (d / "sheet.csv").string();
+  ASSERT_EQ(run(cmd, d / "sheet.txt"), 0) << slurp(d / "sheet.txt");
+  EXPECT_TRUE(contains(slurp(d / "sheet.txt"), "save_c.h5: time")) << slurp(d / "sheet.txt");
+  std::ifstream in(d / "sheet.csv");
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("resolution", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u) << slurp(d / "sheet.csv");  // in time order
+  EXPECT_EQ(rows[0][0], "32");
+  EXPECT_EQ(rows[0][1], "0.9");
+  EXPECT_NEAR(std::stod(rows[0][2]), 8.0, 0.5) << slurp(d / "sheet.txt");
+  EXPECT_NEAR(std::stod(rows[0][3]), 8.0 / 32.0, 0.5 / 32.0);
+  EXPECT_EQ(rows[0][4], "1");
+  EXPECT_EQ(rows[1][1], "1.9");
+  EXPECT_NEAR(std::stod(rows[1][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
 }
 #endif
 

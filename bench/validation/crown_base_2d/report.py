@@ -111,7 +111,7 @@ def sheet_section(csv_file):
     levels = sorted({k[0] for k in cells})
     times = sorted({k[1] for k in cells})
     md = ["", "## Thickness of the crown sheet (normal to it, median over its height)", "",
-          "From the particle snapshots (`sheet_thickness.py`, the measurement in its header): the main body's "
+          "From the particle snapshots (`bench/validation/sheet_thickness.py`, the measurement in its header): the main body's "
           "outermost wall in layers of 2 Δx from 3 Δx above the film to 80 % of the crown's height, its "
           "area per height, normal to the sheet. In Δx and (in brackets) in D0. The pair force reaches 5 Δx.", "",
           "| D/Δx | " + " | ".join(f"t* = {t:g}" for t in times) + " |", "| --- |" + " --- |" * len(times)]

@@ -9,7 +9,7 @@
 # --sheet: also measure the crown sheet's thickness. The table run keeps no snapshots (they
 # are 20-140 MB a level), so the batch runs again with --snapshots into snapshots_run/ (local,
 # not committed; resumable the same way, and the same run: same inputs, same code), and
-# sheet_thickness.py writes results/sheet_thickness.csv, which the page then shows. Needs
+# bench/validation/sheet_thickness.py writes results/sheet_thickness.csv, which the page then shows. Needs
 # the sph_snapshot_csv program (cmake --build build/release --target sph_snapshot_csv).
 #
 # --sensitivity: also run sensitivity.json (the case at D/dx = 25 and 35 with the viscosity
@@ -44,7 +44,7 @@ if [[ $sheet == 1 ]]; then
   tool="$build/bench/validation/sph_snapshot_csv"
   [[ -x "$tool" ]] || { echo "crown_base_2d/run.sh: $tool not found; build it first: cmake --build $build --target sph_snapshot_csv" >&2; exit 1; }
   "$exe" "$here/crown_base_2d.json" -o "$here/snapshots_run" --threads "$threads" --snapshots
-  /usr/bin/python3 "$here/sheet_thickness.py" "$here/snapshots_run" --csv-tool "$tool" -o "$here/results/sheet_thickness.csv"
+  /usr/bin/python3 "$here/../sheet_thickness.py" "$here/snapshots_run" --csv-tool "$tool" -o "$here/results/sheet_thickness.csv"
 fi
 if [[ $sensitivity == 1 ]]; then
   "$exe" "$here/sensitivity.json" -o "$here/sensitivity_results" --threads "$threads"
