@@ -746,6 +746,21 @@ TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDropl
 }
 
 #ifdef SPH_SNAPSHOT_CSV
+/// The data rows of sheet_thickness.py's CSV (resolution, t*, thickness in Δx and in D0,
+/// sides), each split into its cells.
+std::vector<std::vector<std::string>> sheetRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("resolution", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) {
   // bench/validation/sheet_thickness.py on snapshots built here: a film 6
   // spacings thick on a wall, and on each side a straight sheet of known normal thickness T,
@@ -792,16 +807,7 @@ TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) 
   const std::string cmd = kPython + " " + SPH_SHEET_THICKNESS + " " + table.string() + " --csv-tool " +
                           SPH_SNAPSHOT_CSV + " -o " + (d / "sheet.csv").string();
   ASSERT_EQ(run(cmd, d / "sheet.txt"), 0) << slurp(d / "sheet.txt");
-  std::ifstream in(d / "sheet.csv");
-  std::string line;
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("resolution", 0) == 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
+  const auto rows = sheetRows(d / "sheet.csv");
   ASSERT_EQ(rows.size(), 2u) << slurp(d / "sheet.csv");
   EXPECT_EQ(rows[0][1], "1");
   EXPECT_NEAR(std::stod(rows[0][2]), 8.0, 0.5) << slurp(d / "sheet.txt");
@@ -877,16 +883,7 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInPr
                           (d / "sheet.csv").string();
   ASSERT_EQ(run(cmd, d / "sheet.txt"), 0) << slurp(d / "sheet.txt");
   EXPECT_TRUE(contains(slurp(d / "sheet.txt"), "save_c.h5: time")) << slurp(d / "sheet.txt");
-  std::ifstream in(d / "sheet.csv");
-  std::string line;
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("resolution", 0) == 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
+  const auto rows = sheetRows(d / "sheet.csv");
   ASSERT_EQ(rows.size(), 2u) << slurp(d / "sheet.csv");  // in time order
   EXPECT_EQ(rows[0][0], "32");
   EXPECT_EQ(rows[0][1], "0.9");
