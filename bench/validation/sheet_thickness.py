@@ -162,7 +162,12 @@ def from_run(run, tool):
         ts = c["time_series"]["t_star"]
         dx, d0, hf = c["dx"], c["D0"], c["h_f"]
         dim = int(c.get("dimension", 2))
-        span = math.pi / 2  # the batch's 3-D impacts are quarter domains ("symmetry": "mirror")
+        span = None
+        if dim == 3:  # the domain's angular span is in the case's record, not in the table
+            record = run / "cases" / f"{c['hash']}.json"
+            if not record.exists():
+                sys.exit(f"sheet_thickness: {c['case']}: no record {record} (a 3-D case needs its symmetry)")
+            span = angular_span(json.loads(record.read_text()))
         for t_star in TIMES:
             k = min(range(len(ts)), key=lambda i: abs((ts[i] if ts[i] is not None else -9) - t_star))
             snap = snaps / f"snap_{k:06d}.h5"
