@@ -34,8 +34,10 @@ One row per case and time goes to OUT (CSV). The measurement, per particle file:
      thinner layer or a smaller gap splits it). Its horizontal width is its liquid over the
      layer's height and its length along the wall: each particle stands for Δx^d of liquid
      (m/ρ), and the wall's length is 1 in 2-D (per unit depth) and φ r̄ in 3-D, with r̄ the
-     run's mean radius and φ the domain's angular span (π/2 for a quarter domain between
-     mirror planes, 2π for a whole one), so w = n Δx^d / (2 Δx · length);
+     run's mean radius and φ the liquid's angular span (π/2 when the file holds the quarter
+     x, y ≥ 0, as a checkpoint of a case between mirror planes does; 2π for a whole domain,
+     and for a snapshot, which sph-batch writes as the unfolded whole flow), so
+     w = n Δx^d / (2 Δx · length);
   4. the sheet is inclined: its mid-line x_m(z) has slope s = dx_m/dz, and the thickness
      normal to it is w / sqrt(1 + s²);
   5. the sheet's thickness is the median over the layers (the rim at the top and the foot at
@@ -118,7 +120,14 @@ def sheet_thickness(layers, dx, dimension, span):
     return float(np.median(width / np.sqrt(1.0 + slope ** 2)))
 
 
-def measure(d, dx, film_top, dimension, span):
+def angular_span(x, y, dx):
+    """The angular span of the liquid around the axis: π/2 when it lies in the quarter x, y ≥ 0
+    (a checkpoint of a case between mirror planes holds that quarter), 2π otherwise (a whole
+    domain, or a snapshot, which sph-batch writes as the unfolded whole flow)."""
+    return math.pi / 2 if x.min() > -dx and y.min() > -dx else 2 * math.pi
+
+
+def measure(d, dx, film_top, dimension):
     """The sheet thickness on each side of one particle file's particles d (a list, empty
     when unmeasured)."""
     fluid = d["kind"] == 0
@@ -131,16 +140,12 @@ def measure(d, dx, film_top, dimension, span):
     if dimension == 2:
         for side in (1.0, -1.0):
             half = side * body[:, 0] > 0
-            out.append(sheet_thickness(wall_layers(side * body[half, 0], body[half, 1], dx, film_top), dx, 2, span))
+            out.append(sheet_thickness(wall_layers(side * body[half, 0], body[half, 1], dx, film_top), dx, 2, None))
     else:
         r = np.hypot(body[:, 0], body[:, 1])
+        span = angular_span(body[:, 0], body[:, 1], dx)
         out.append(sheet_thickness(wall_layers(r, body[:, 2], dx, film_top), dx, 3, span))
     return [t for t in out if t is not None]
-
-
-def angular_span(record):
-    """The 3-D domain's angular span: π/2 between the two mirror planes of a quarter domain."""
-    return math.pi / 2 if record.get("impact", {}).get("symmetry") == "mirror" else 2 * math.pi
 
 
 def row(case, resolution, t_star, sides, dx, d0):
@@ -162,18 +167,12 @@ def from_run(run, tool):
         ts = c["time_series"]["t_star"]
         dx, d0, hf = c["dx"], c["D0"], c["h_f"]
         dim = int(c.get("dimension", 2))
-        span = None
-        if dim == 3:  # the domain's angular span is in the case's record, not in the table
-            record = run / "cases" / f"{c['hash']}.json"
-            if not record.exists():
-                sys.exit(f"sheet_thickness: {c['case']}: no record {record} (a 3-D case needs its symmetry)")
-            span = angular_span(json.loads(record.read_text()))
         for t_star in TIMES:
             k = min(range(len(ts)), key=lambda i: abs((ts[i] if ts[i] is not None else -9) - t_star))
             snap = snaps / f"snap_{k:06d}.h5"
             if abs(ts[k] - t_star) > FRAME_TOL or not snap.exists():
                 continue
-            sides = measure(read_particles(tool, snap)[1], dx, hf, dim, span)
+            sides = measure(read_particles(tool, snap)[1], dx, hf, dim)
             if sides:
                 rows.append(row(c["case"], c["resolution"], t_star, sides, dx, d0))
     return rows
@@ -195,7 +194,7 @@ def from_files(record_path, files, tool):
         if abs(t_sim[k] - time) > FRAME_TOL * r["D0"] / r["U"]:
             print(f"sheet_thickness: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
             continue
-        sides = measure(d, r["dx"], r["h_f"], int(r["dimension"]), angular_span(rec))
+        sides = measure(d, r["dx"], r["h_f"], int(r["dimension"]))
         if sides:
             rows.append(row(r["case"], r["resolution"], t_star, sides, r["dx"], r["D0"]))
     return sorted(rows, key=lambda x: x[2])

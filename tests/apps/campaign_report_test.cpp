@@ -818,21 +818,30 @@ TEST(CampaignReport, TheSheetThicknessOfAPlanarCrownIsMeasuredFromItsSnapshots) 
   EXPECT_EQ(rows[1][4], "2");
 }
 
-TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInProgress) {
+TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromSavesAndFromUnfoldedSnapshots) {
   // bench/validation/sheet_thickness.py --record on two checkpoints (the 10-minute saves of a
   // case in progress) built here: a quarter domain between mirror planes (x, y > 0), a film 6
   // spacings thick on a wall, and a conical crown wall of known normal thickness T rooted in
   // it at r = 40 spacings, leaning outwards by 20° and 40 spacings tall, on the lattice (each
   // particle Δx³ of liquid); beyond it, 4 spacings out, a detached droplet of 3 × 3 × 3
   // particles at mid-height. T = 8 spacings at t* = 1 and 5 at t* = 2, each file read at the
-  // frame of the record whose time it holds: the script must give T back (the lattice
-  // counts a layer's cells to about a particle per spacing of length: ±0.5 Δx), without the
+  // frame of the record whose time it holds; and a snapshot of T = 6 at t* = 1.4, which
+  // sph-batch writes as the whole flow unfolded across the mirror planes (four quadrants). The
+  // script must give T back (the lattice counts a layer's cells to about a particle per
+  // spacing of length: ±0.5 Δx) from the quarter and the whole flow alike, without the
   // droplet, and skip a file whose time is no frame of the record.
   const fs::path d = workDir("sheet_thickness_3d");
   const double d0 = 2.0e-3, dx = d0 / 32.0, hf = 6 * dx, u = 2.0, lean = 20.0 * std::acos(-1.0) / 180.0;
   const double m = 1000.0 * dx * dx * dx;
-  const auto frame = [&](double thickness) {
+  const auto frame = [&](double thickness, bool whole) {
     sph::ParticleSet p;
+    const auto add = [&](const sph::Vec3& x, int block) {
+      for (const double sx : {1.0, -1.0}) {
+        for (const double sy : {1.0, -1.0}) {
+          if ((sx > 0 && sy > 0) || whole) p.addFluid({sx * x.x(), sy * x.y(), x.z()}, sph::Vec3::Zero(), m, 1000.0, block);
+        }
+      }
+    };
     const double root = 40 * dx, height = 40 * dx;
     for (int i = 0; i < 70; ++i) {
       for (int j = 0; j < 70; ++j) {
@@ -842,7 +851,7 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInPr
           const double inner = root + above * std::tan(lean);
           const bool film = x.z() < hf, wall = above > 0 && above < height && r >= inner &&
                                                 r < inner + thickness / std::cos(lean);
-          if (film || wall) p.addFluid(x, sph::Vec3::Zero(), m, 1000.0, film ? 1 : 0);
+          if (film || wall) add(x, film ? 1 : 0);
         }
       }
     }
@@ -851,7 +860,7 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInPr
       for (int b = 0; b < 3; ++b) {
         for (int c = 0; c < 3; ++c) {
           const double r = rOut + a * dx, phi = 0.25 * std::acos(-1.0) + b * dx / rOut;
-          p.addFluid({r * std::cos(phi), r * std::sin(phi), hf + (20 + c) * dx}, sph::Vec3::Zero(), m, 1000.0, 0);
+          add({r * std::cos(phi), r * std::sin(phi), hf + (20 + c) * dx}, 0);
         }
       }
     }
@@ -874,24 +883,29 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromTheSavesOfARunInPr
                     {"time_series", ts}};
   std::ofstream(d / "record.json") << record.dump(1);
   const auto at = [&](double tStar) { return tStar * d0 / u - t0; };  // a file's time
-  sph::io::writeCheckpoint(d / "save_a.h5", frame(5 * dx), at(1.9), 900, "{}");
-  sph::io::writeCheckpoint(d / "save_b.h5", frame(8 * dx), at(0.9), 400, "{}");
-  sph::io::writeCheckpoint(d / "save_c.h5", frame(8 * dx), at(1.15), 500, "{}");  // between frames
+  sph::io::writeCheckpoint(d / "save_a.h5", frame(5 * dx, false), at(1.9), 900, "{}");
+  sph::io::writeCheckpoint(d / "save_b.h5", frame(8 * dx, false), at(0.9), 400, "{}");
+  sph::io::writeCheckpoint(d / "save_c.h5", frame(8 * dx, false), at(1.15), 500, "{}");  // between frames
+  sph::io::SnapshotSeries snaps(d / "snapshots", sph::io::RunMetadata{"{}"}, sph::Dimension::Three);
+  snaps.write(frame(6 * dx, true), at(1.4), 700);
+  const fs::path whole = d / "snapshots" / "snapshots" / "snap_000000.h5";
   const std::string cmd = kPython + " " + SPH_SHEET_THICKNESS + " --record " + (d / "record.json").string() + " " +
                           (d / "save_a.h5").string() + " " + (d / "save_b.h5").string() + " " +
-                          (d / "save_c.h5").string() + " --csv-tool " + SPH_SNAPSHOT_CSV + " -o " +
-                          (d / "sheet.csv").string();
+                          (d / "save_c.h5").string() + " " + whole.string() + " --csv-tool " + SPH_SNAPSHOT_CSV +
+                          " -o " + (d / "sheet.csv").string();
   ASSERT_EQ(run(cmd, d / "sheet.txt"), 0) << slurp(d / "sheet.txt");
   EXPECT_TRUE(contains(slurp(d / "sheet.txt"), "save_c.h5: time")) << slurp(d / "sheet.txt");
   const auto rows = sheetRows(d / "sheet.csv");
-  ASSERT_EQ(rows.size(), 2u) << slurp(d / "sheet.csv");  // in time order
+  ASSERT_EQ(rows.size(), 3u) << slurp(d / "sheet.csv");  // in time order
   EXPECT_EQ(rows[0][0], "32");
   EXPECT_EQ(rows[0][1], "0.9");
   EXPECT_NEAR(std::stod(rows[0][2]), 8.0, 0.5) << slurp(d / "sheet.txt");
   EXPECT_NEAR(std::stod(rows[0][3]), 8.0 / 32.0, 0.5 / 32.0);
   EXPECT_EQ(rows[0][4], "1");
-  EXPECT_EQ(rows[1][1], "1.9");
-  EXPECT_NEAR(std::stod(rows[1][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
+  EXPECT_EQ(rows[1][1], "1.4");  // the unfolded snapshot
+  EXPECT_NEAR(std::stod(rows[1][2]), 6.0, 0.5) << slurp(d / "sheet.txt");
+  EXPECT_EQ(rows[2][1], "1.9");
+  EXPECT_NEAR(std::stod(rows[2][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
 }
 #endif
 
