@@ -23,7 +23,8 @@ Two ways in, both through sph_snapshot_csv (bench/validation/snapshot_to_csv.cpp
          /usr/bin/python3 bench/validation/sheet_thickness.py --record CASE.json SAVE.h5 ... \\
              --csv-tool build/release/bench/validation/sph_snapshot_csv -o OUT.csv
 
-One row per case and time goes to OUT (CSV). The measurement, per particle file:
+One row per case and time goes to OUT (CSV: resolution, t*, thickness in Δx and in D0, sides
+measured, case). The measurement, per particle file:
   1. the main body: the largest set of fluid particles linked by distances below 1.5 Δx
      (the crown, the lamella and the film; detached droplets are other sets);
   2. the horizontal coordinate is x in 2-D (a planar drop symmetric about x = 0: both halves
@@ -218,9 +219,9 @@ def main():
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w") as f:
         f.write("# crown sheet thickness normal to the sheet, median over its height (sheet_thickness.py)\n")
-        f.write("resolution,t_star,thickness_dx,thickness_D0,sides\n")
+        f.write("resolution,t_star,thickness_dx,thickness_D0,sides,case\n")
         for r in rows:
-            f.write(f"{r[1]},{r[2]:g},{r[3]:.3f},{r[4]:.5f},{r[5]}\n")
+            f.write(f"{r[1]},{r[2]:g},{r[3]:.3f},{r[4]:.5f},{r[5]},{r[0]}\n")
     print(f"sheet_thickness: {len(rows)} rows -> {out}")
 
 

@@ -902,6 +902,7 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromSavesAndFromUnfold
   EXPECT_NEAR(std::stod(rows[0][2]), 8.0, 0.5) << slurp(d / "sheet.txt");
   EXPECT_NEAR(std::stod(rows[0][3]), 8.0 / 32.0, 0.5 / 32.0);
   EXPECT_EQ(rows[0][4], "1");
+  EXPECT_EQ(rows[0][5], "wet_3d");  // the case the row is of
   EXPECT_EQ(rows[1][1], "1.4");  // the unfolded snapshot
   EXPECT_NEAR(std::stod(rows[1][2]), 6.0, 0.5) << slurp(d / "sheet.txt");
   EXPECT_EQ(rows[2][1], "1.9");
