@@ -68,7 +68,10 @@ FRAME_TOL = 0.051    # a file is read as frame t* when it lies this close to it
 
 def read_particles(tool, path):
     """(header dict, structured array x, y, z, vx, vy, vz, kind, block) of a particle file."""
-    out = subprocess.run([tool, str(path)], check=True, capture_output=True, text=True).stdout
+    run = subprocess.run([tool, str(path)], capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit(f"sheet_thickness: {tool} could not read {path}: {run.stderr.strip()}")
+    out = run.stdout
     header, rows = {}, []
     for ln in out.splitlines():
         if ln.startswith("#"):
