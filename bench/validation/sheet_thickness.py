@@ -85,6 +85,7 @@ def read_particles(tool, path):
 
 def main_body(points, dx):
     """Indices of the largest set of points linked by distances < LINK_DX dx."""
+    # query_pairs takes distances ≤ r; the link is strictly shorter than LINK_DX dx.
     pairs = cKDTree(points).query_pairs(LINK_DX * dx * (1.0 - 1e-12), output_type="ndarray")
     n = len(points)
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
@@ -112,7 +113,7 @@ def wall_layers(h, z, dx, film_top):
 
 def sheet_thickness(layers, dx, dimension, span):
     """Median normal thickness of the wall over its layers (None when too few). span: the
-    domain's angular span in 3-D (the wall's length in a layer is span × its mean radius)."""
+    liquid's angular span in 3-D (the wall's length in a layer is span × its mean radius)."""
     if len(layers) < MIN_LAYERS:
         return None
     zl = np.array([l[0] for l in layers])
@@ -126,9 +127,11 @@ def sheet_thickness(layers, dx, dimension, span):
 
 def angular_span(x, y, dx):
     """The angular span of the liquid around the axis: π/2 when it lies in the quarter x, y ≥ 0
-    (a checkpoint of a case between mirror planes holds that quarter), 2π otherwise (a whole
-    domain, or a snapshot, which sph-batch writes as the unfolded whole flow)."""
-    return math.pi / 2 if x.min() > -dx and y.min() > -dx else 2 * math.pi
+    (a checkpoint of a case between two mirror planes holds that quarter), π in a half x ≥ 0
+    or y ≥ 0 (one mirror plane), 2π otherwise (a whole domain, or a snapshot, which sph-batch
+    writes as the unfolded whole flow). A particle within a spacing of a plane counts as on it."""
+    halves = int(x.min() > -dx) + int(y.min() > -dx)
+    return 2 * math.pi / 2 ** halves
 
 
 def measure(d, dx, film_top, dimension):
