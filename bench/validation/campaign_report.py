@@ -40,6 +40,7 @@ formulas against those columns and stops if they disagree, so the two cannot dri
 import argparse
 import collections
 import csv
+import itertools
 import json
 import math
 import pathlib
@@ -79,6 +80,7 @@ YW_JUMP_MIN_DX = 2.0          # ... when it is also above two particle spacings 
 COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
 OKAWA_EXPONENT = 1.8          # §4: N ~ K^1.8 (Okawa et al. 2006), shown, not a tolerance
+ONSET_OUTCOMES_MAX = 12       # missing cases up to which every splash / no-splash outcome of theirs is tried
 CROWN_FORMED_H = 0.1          # outcomes.md: a crown is H_c,max > 0.1 D0
 TEAR_FRAMES = 2               # a fall of beta this many frames after its maximum or sooner ends the spreading
 LEVELS_DEFAULT = (16, 24, 32)  # run_campaign.sh passes all of its levels
@@ -413,6 +415,43 @@ def loglog_slope(x, y):
         return None
     p = np.polyfit(np.log(x[keep]), np.log(y[keep]), 1)
     return p[0], math.exp(p[1]), int(keep.sum())
+
+
+def onset_verdict(ks, splash, kc):
+    """The splash-onset verdict of cases sorted by K (splash: whether each splashed) against
+    Cossali's K_c: (result, onset, bracket, note, late). The onset is bracketed by the highest
+    K without splash below the lowest K from which every case splashes; late says the onset
+    lies above K_c (1 + tol), which the report follows with the tables' account of the cause."""
+    hi_i = next((i for i in range(len(ks)) if all(splash[i:])), None)
+    if hi_i is None:  # nothing splashes at the top of the range
+        if ks[-1] >= kc * (1 + COSSALI_TOL):
+            return FAIL, None, f"> {ks[-1]:.0f}", f"no splash up to K = {ks[-1]:.0f} = {pct(ks[-1] / kc - 1)} of K_c", True
+        return "undetermined", None, f"> {ks[-1]:.0f}", "no splash in the range; it ends below K_c (1 + tol)", False
+    if hi_i == 0:  # everything splashes
+        if ks[0] <= kc * (1 - COSSALI_TOL):
+            return FAIL, None, f"< {ks[0]:.0f}", f"splash already at K = {ks[0]:.0f} = {pct(ks[0] / kc - 1)} of K_c", False
+        return "undetermined", None, f"< {ks[0]:.0f}", "every case splashes; the range starts above K_c (1 − tol)", False
+    k_lo, k_hi = ks[hi_i - 1], ks[hi_i]
+    onset = math.sqrt(k_lo * k_hi)
+    res, _, note = within_rel(onset, kc, COSSALI_TOL)
+    if any(splash[:hi_i]):
+        note = (note + "; " if note else "") + "splash also below the onset at K = " + \
+            ", ".join(f"{k:.0f}" for k, s in zip(ks[:hi_i], splash[:hi_i]) if s)
+    return res, onset, f"{k_lo:.0f}–{k_hi:.0f}", note, res == FAIL and onset > kc
+
+
+def onset_outcomes_agree(ks, splash, unknown_ks, kc, result):
+    """Whether every splash / no-splash outcome of the cases without a result (at K = unknown_ks)
+    leaves the onset verdict at `result`: then those cases cannot overturn it. A case below the
+    highest K without splash, for instance, can never move the bracket. Tried exhaustively, up to
+    ONSET_OUTCOMES_MAX such cases (beyond that, or for a case without a K, the answer is no)."""
+    if len(unknown_ks) > ONSET_OUTCOMES_MAX or not all(math.isfinite(k) for k in unknown_ks):
+        return False
+    for outcome in itertools.product((False, True), repeat=len(unknown_ks)):
+        merged = sorted(zip(list(ks) + list(unknown_ks), list(splash) + list(outcome)))
+        if onset_verdict([k for k, _ in merged], [s for _, s in merged], kc)[0] != result:
+            return False
+    return True
 
 
 def early_exponent(c):
@@ -1149,41 +1188,21 @@ class Report:
                     continue
                 kc = float(np.median([c["K_cossali"] for c in ran]))
                 delta = float(np.median([c["delta"] for c in ran]))
-                splash = [c["regime"] == "splash" for c in ran]
                 ks = [c["K"] for c in ran]
-                hi_i = None
-                for i in range(len(ran)):
-                    if all(splash[i:]):
-                        hi_i = i
-                        break
-                note = ""
-                if hi_i is None:  # nothing splashes at the top of the range
-                    onset, bracket = None, f"> {ks[-1]:.0f}"
-                    if ks[-1] >= kc * (1 + COSSALI_TOL):
-                        res, note = FAIL, f"no splash up to K = {ks[-1]:.0f} = {pct(ks[-1] / kc - 1)} of K_c"
-                        causes.append(self.no_splash_causes(L, liquid, hfd, ran, kc))
-                    else:
-                        res, note = "undetermined", "no splash in the range; it ends below K_c (1 + tol)"
-                elif hi_i == 0:  # everything splashes
-                    onset, bracket = None, f"< {ks[0]:.0f}"
-                    if ks[0] <= kc * (1 - COSSALI_TOL):
-                        res, note = FAIL, f"splash already at K = {ks[0]:.0f} = {pct(ks[0] / kc - 1)} of K_c"
-                    else:
-                        res, note = "undetermined", "every case splashes; the range starts above K_c (1 − tol)"
-                else:
-                    k_lo, k_hi = ks[hi_i - 1], ks[hi_i]
-                    onset = math.sqrt(k_lo * k_hi)
-                    bracket = f"{k_lo:.0f}–{k_hi:.0f}"
-                    res, dev, note = within_rel(onset, kc, COSSALI_TOL)
-                    if res == FAIL and onset > kc:
-                        causes.append(self.no_splash_causes(L, liquid, hfd, ran, kc))
-                    if any(splash[:hi_i]):
-                        note = (note + "; " if note else "") + "splash also below the onset at K = " + \
-                               ", ".join(f"{k:.0f}" for k, s in zip(ks[:hi_i], splash[:hi_i]) if s)
-                if missing and res == PASS:
-                    res = "incomplete"
+                splash = [c["regime"] == "splash" for c in ran]
+                res, onset, bracket, note, late = onset_verdict(ks, splash, kc)
+                if late:
+                    causes.append(self.no_splash_causes(L, liquid, hfd, ran, kc))
                 if missing:
-                    note = (note + "; " if note else "") + "; ".join(missing)
+                    # A case without an outcome overturns the verdict only if one of its
+                    # possible outcomes (splash or not) would; otherwise the verdict stands.
+                    unknown = [c["K"] for c in cs if not c.ok]
+                    stands = onset_outcomes_agree(ks, splash, unknown, kc, res)
+                    if not stands:
+                        res = "incomplete"
+                    note = (note + "; " if note else "") + "; ".join(missing) + \
+                        (" (no outcome of theirs can change the verdict: "
+                         f"K = {', '.join(f'{k:.0f}' for k in sorted(unknown))})" if stands else "")
                 measured = f"onset {bracket}" if onset is None else f"onset {onset:.0f} ({pct(onset / kc - 1)})"
                 self.add(label, tol, L, Verdict(res, measured, note))
                 self.onsets.append((L, liquid, hfd, ran, kc, onset))
@@ -1464,19 +1483,26 @@ class Report:
                 cells = ", ".join(f"{c['K']:.0f}: {c['N_s_counted']:.0f}" for c in ran) or "–"
                 above = [c for c in ran if c["K"] > c["K_cossali"] and c["N_s_counted"] > 0]
                 fit = loglog_slope([c["K"] for c in above], [c["N_s_counted"] for c in above])
+                # A case without an outcome can enter the slope only if its K (an input) lies above
+                # K_c; those at or below it cannot change the verdict, whatever they give.
+                could_enter = [c for c in cs if not c.ok and not c["K"] <= c["K_cossali"]]
+                held = "; ".join(missing) + (" (all at K <= K_c, so none can enter the slope)"
+                                             if missing and not could_enter else "")
                 if fit is None:
                     v = Verdict("not run" if not ran and all(c.status == "pending" for c in cs) else
-                                "incomplete" if missing else "undetermined",
+                                "incomplete" if could_enter else "undetermined",
                                 f"{len(above)} splashing case(s) above K_c",
-                                "; ".join(missing) or self.absent(L, cs) or "fewer than 3 splashing cases above K_c")
+                                "; ".join(missing) if could_enter else
+                                "; ".join(x for x in (held, self.absent(L, cs), "fewer than 3 splashing cases above K_c")
+                                          if x))
                     self.add(label, "log-log slope > 0", L, v)
                     md.append(f"| {liquid} | {hfd:g} | {L} | {cells} | – | {OKAWA_EXPONENT} | {v.result} |")
                     continue
                 res = PASS if fit[0] > 0 else FAIL
                 note = "" if res == PASS else "N does not grow with K"
                 if missing:
-                    res = "incomplete" if res == PASS else res
-                    note = (note + "; " if note else "") + "; ".join(missing)
+                    res = "incomplete" if could_enter else res
+                    note = (note + "; " if note else "") + held
                 self.add(label, "log-log slope > 0", L, Verdict(res, f"slope {fit[0]:.2f}", note))
                 md.append(f"| {liquid} | {hfd:g} | {L} | {cells} | {fit[0]:.2f} | {OKAWA_EXPONENT} | {res}"
                           f"{' (' + note + ')' if note else ''} |")

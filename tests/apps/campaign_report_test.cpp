@@ -526,6 +526,64 @@ TEST(CampaignReport, ACrownHeightVerdictThatItsLowerBoundsCannotOverturnStands) 
   }
 }
 
+TEST(CampaignReport, AVerdictThatTheCasesNotRunCannotOverturnStands) {
+  // Water over δ = 0.1 at We = 150 ... 400 (K = 1617, 2155, 2479, 3233, 4311; Cossali's
+  // K_c = 2313, ±15 %: 1967–2661), one case not run. The onset is bracketed by the highest K
+  // without splash below the lowest K from which every case splashes, so a case below that
+  // bracket can never move it, and the droplet count's slope is taken over the cases above
+  // K_c, so a case at or below K_c can never enter it: each verdict stands when no outcome of
+  // the missing case could change it and is "incomplete" otherwise.
+  struct Series {
+    const char* name;
+    double splashAbove;  // the ran cases splash above this K
+    double pendingWe;    // the case not run
+    const char* onset;
+    const char* droplets;
+  };
+  const std::vector<Series> series{
+      // K = 1078: below the bracket 2155–2479 (pass) and below K_c.
+      {"below", 2400, 100, "pass", "pass"},
+      // K = 2371: inside the bracket, where either outcome still passes (onset 2261 or 2425),
+      // but above K_c, where its droplets would enter the slope.
+      {"inside", 2400, 220, "pass", "incomplete"},
+      // K = 3772: without a splash it would move the bracket to 3772–4311 (+75 %, FAIL).
+      {"above", 2400, 350, "incomplete", "incomplete"},
+      // An early onset (bracket 1617–2155, −19 %: FAIL) that the case at K = 2425 would move to
+      // 2425–2479 (+6 %, pass) if it did not splash: the FAIL is not yet a verdict.
+      {"early", 1800, 225, "incomplete", "incomplete"},
+      // A late onset (3233–4311, +61 %: FAIL) and one splash above K_c (too few for a slope);
+      // the case at K = 1078 changes neither.
+      {"late", 4000, 100, "FAIL", "undetermined"},
+  };
+  for (const Series& s : series) {
+    const fs::path d = workDir(std::string("missing_") + s.name);
+    json cases = json::array();
+    for (double we : {150.0, 200.0, 230.0, 300.0, 400.0}) {
+      cases.push_back(
+          wetCase("wet_water_We" + std::to_string(int(we)), "water", 998, 1.0e-3, 0.0728, we, s.splashAbove));
+    }
+    json pending = wetCase("wet_water_pending", "water", 998, 1.0e-3, 0.0728, s.pendingWe, s.splashAbove);
+    pending["status"] = "pending";
+    pending["regime"] = pending["beta_max"] = pending["H_c_max"] = pending["t_star_H_max"] = nullptr;
+    pending["N_s_counted"] = nullptr;
+    pending["time_series"] = json::object();
+    cases.push_back(pending);
+    writeTable(d / "res16", cases);
+    ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt"), 0) << slurp(d / "report.txt");
+    const auto t = targets(d / "docs");
+    std::string note;
+    EXPECT_EQ(resultOf(t, "splash onset K vs Cossali K_c (water, h_f/D = 0.1", "16", &note), s.onset)
+        << s.name << ": " << note;
+    EXPECT_TRUE(contains(note, "1 case(s) not run")) << s.name << ": " << note;
+    EXPECT_EQ(contains(note, "no outcome of theirs can change the verdict"), std::string(s.onset) != "incomplete")
+        << s.name << ": " << note;
+    EXPECT_EQ(resultOf(t, "secondary droplets grow with K above K_c (water", "16", &note), s.droplets)
+        << s.name << ": " << note;
+    EXPECT_EQ(contains(note, "all at K <= K_c, so none can enter the slope"), s.pendingWe < 150)
+        << s.name << ": " << note;
+  }
+}
+
 TEST(CampaignReport, TheCrownRadiusTableShowsWhenTheLocalExponentFalls) {
   // One crown run to t*_end = 6 whose base follows R = C_YW t*^½ up to t* = 2 and R ∝ t*^¼
   // after it (continuous at t* = 2), as the campaign's D/dx = 24 crowns lag Yarin–Weiss late.
