@@ -1201,8 +1201,8 @@ class Report:
                     if not stands:
                         res = "incomplete"
                     note = (note + "; " if note else "") + "; ".join(missing) + \
-                        (" (no outcome of theirs can change the verdict: "
-                         f"K = {', '.join(f'{k:.0f}' for k in sorted(unknown))})" if stands else "")
+                        ("; no outcome of theirs can change the verdict, at K = "
+                         f"{', '.join(f'{k:.0f}' for k in sorted(unknown))}" if stands else "")
                 measured = f"onset {bracket}" if onset is None else f"onset {onset:.0f} ({pct(onset / kc - 1)})"
                 self.add(label, tol, L, Verdict(res, measured, note))
                 self.onsets.append((L, liquid, hfd, ran, kc, onset))
@@ -1486,7 +1486,7 @@ class Report:
                 # A case without an outcome can enter the slope only if its K (an input) lies above
                 # K_c; those at or below it cannot change the verdict, whatever they give.
                 could_enter = [c for c in cs if not c.ok and not c["K"] <= c["K_cossali"]]
-                held = "; ".join(missing) + (" (all at K <= K_c, so none can enter the slope)"
+                held = "; ".join(missing) + ("; all at K <= K_c, so none can enter the slope"
                                              if missing and not could_enter else "")
                 if fit is None:
                     v = Verdict("not run" if not ran and all(c.status == "pending" for c in cs) else
