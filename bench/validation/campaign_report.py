@@ -572,6 +572,8 @@ def windowed_exponents(fit):
 
 
 SENSITIVITY_TIMES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)  # t* of the R/D0 columns of a sensitivity table
+# and of the table of a case across levels, with t* = 4.5: sensitivity_res40's ideal case ends there
+ACROSS_LEVEL_TIMES = (1.0, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0)
 
 
 def nearest(t, v, t_star):
@@ -623,6 +625,36 @@ def sensitivity_table(cases, reference_of, label_of, times=SENSITIVITY_TIMES):
                   + " | ".join("–" if x is None else f"{x:.2f}" for x in w)
                   + f" | {'–' if not math.isfinite(h4) else f'{h4:.3f}'} | {int(c['steps'])} |")
     return md, fits
+
+
+def across_levels_table(cases, label_of, times=SENSITIVITY_TIMES):
+    """The same inputs at each level: study cases grouped by name (the studies at 24, 32 and 40
+    repeat the sweeps), for every name run at two levels or more, R/D0 at `times` with its
+    change from the next coarser level, and the change Yarin–Weiss's C ∝ δ^−¼ alone gives for
+    the two levels' films (whole layers: δ differs by level). A drift with resolution larger
+    than the film's share is the discretisation's. Returns markdown lines ([] when no name
+    repeats)."""
+    by_name = {}
+    for c in cases:
+        by_name.setdefault(c.name, []).append(c)
+    groups = [sorted(g, key=lambda c: c.level) for g in by_name.values() if len({c.level for c in g}) >= 2]
+    if not groups:
+        return []
+    fits = {c: yarin_weiss_fit(c) for g in groups for c in g}
+    md = ["| case | D/Δx | δ | " + " | ".join(f"R/D0 t* = {t:g}" for t in times)
+          + " | change from δ alone | t*_end |",
+          "| --- | --- | --- |" + " --- |" * (len(times) + 2)]
+    for g in groups:
+        prev = None
+        for c in g:
+            R = crown_base_at(fits[c], times)
+            refs = crown_base_at(fits[prev], times) if prev is not None else [math.nan] * len(times)
+            film = (f"{100 * ((c['delta'] / prev['delta']) ** -0.25 - 1):+.1f} %" if prev is not None else "–")
+            md.append(f"| {label_of(c)} | {c.level} | {c['delta']:.3f} | "
+                      + " | ".join(value_cell(v, f, prev is not None) for v, f in zip(R, refs))
+                      + f" | {film} | {c['t_star_end']:g} |")
+            prev = c
+    return md
 
 
 def record_inputs(c):
@@ -1074,6 +1106,12 @@ class Report:
                 return f"reference (the D/Δx = {c.level} level case)"
             return (changed_inputs(c, ref) if ref is not None else None) or c.name
         labels = {c: name(c) for c in cases}  # changed_inputs reads two records: once per case
+        # A study whose level case has not run (sensitivity_res40: the ideal case only) names its
+        # rows as a study of the same case at another level does, with the reference missing said.
+        named_at = {c.name: labels[c] for c in cases if refs.get(c.folder) is not None}
+        for c in cases:
+            if refs.get(c.folder) is None and c.name in named_at:
+                labels[c] = f"{named_at[c.name]} (D/Δx = {c.level} reference not run)"
         md += ["Each study reruns one case of a level. The reference is the level case itself (the same inputs "
                "and hash, so the same record); the other rows change the inputs named in the first column. Each "
                "is read as §5 reads a case (R = D_base/2, the fit's frames); in brackets the change of R from "
@@ -1081,6 +1119,12 @@ class Report:
                "and nothing here is counted among the targets.", ""]
         table, fits = sensitivity_table(cases, lambda c: refs.get(c.folder), labels.get)
         md += table + [""]
+        across = across_levels_table(cases, labels.get, times=ACROSS_LEVEL_TIMES)
+        if across:
+            md += ["The same inputs at each level (the cases the studies repeat): R/D0 with, in brackets, its change "
+                   "from the next coarser level; the film is whole particle layers, so δ differs by level, and the "
+                   "column \"change from δ alone\" is what Yarin–Weiss's C ∝ δ^−¼ gives for the two films. A change "
+                   "beyond that is the resolution's.", ""] + across + [""]
         for c in cases:
             f = fits[c]
             if isinstance(f, str):

@@ -735,6 +735,63 @@ TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
   EXPECT_FALSE(contains(fits, "free_slip_U3.5") || contains(fits, "unrecorded_U3.5")) << fits;
 }
 
+TEST(CampaignReport, AStudyCaseRunAtSeveralLevelsIsComparedLevelToLevel) {
+  // The studies at D/dx = 24, 32 and 40 repeat their sweeps (sensitivity_res40.json runs the
+  // ideal case only: its level case costs 5 core-hours). A variant run at two levels must be
+  // tabled level to level: at the finer level its base 5 % further in, over a film whose
+  // δ^-1/4 alone would move it out by (0.1/0.08)^(1/4) - 1 = +5.7 %; and the finer study,
+  // whose reference has not run, must name its row as the coarser study names the same case.
+  const fs::path d = workDir("sensitivity_levels");
+  const json level = [] {
+    json c = wetCase("wet_water_U3.5", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+    c["hash"] = "aaaa";
+    c["c0"] = 35.0;
+    c["steps"] = 6000;
+    return c;
+  }();
+  json slip = level;
+  slip["case"] = "free_slip_U3.5";
+  slip["hash"] = "bbbb";
+  json fine = slip;
+  fine["hash"] = "cccc";
+  fine["resolution"] = 24;
+  fine["delta"] = 0.08;
+  fine["t_star_end"] = 2.0;
+  for (auto& r : fine["time_series"]["D_base"])
+    if (!r.is_null()) r = 0.95 * r.get<double>();
+  writeTable(d / "res16", json::array({level}));
+  writeTable(d / "study16", json::array({level, slip}));
+  writeTable(d / "study24", json::array({fine}));
+  fs::create_directories(d / "study16" / "cases");
+  const json numerics{{"cfl", 0.2}};
+  json slipNumerics = numerics;
+  slipNumerics["wall_slip"] = "free-slip";
+  std::ofstream(d / "study16" / "cases" / "aaaa.json") << json{{"impact", {{"name", "wet"}, {"numerics", numerics}}}};
+  std::ofstream(d / "study16" / "cases" / "bbbb.json")
+      << json{{"impact", {{"name", "free_slip"}, {"numerics", slipNumerics}}}};
+  ASSERT_EQ(report({d / "res16"}, d / "docs", d / "report.txt",
+                   "--sensitivity \"" + (d / "study16").string() + "\" \"" + (d / "study24").string() + "\""),
+            0)
+      << slurp(d / "report.txt");
+  const std::string md = slurp(d / "docs" / "validation_campaign.md");
+  const auto at = md.find("The same inputs at each level");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at, md.find("\n- ", at) - at);
+  const double cyw = sph::yarinWeissCoefficient(0.1);
+  char coarse[200], finer[240];
+  std::snprintf(coarse, sizeof coarse, "| numerics.wall_slip = free-slip | 16 | 0.100 | %.3f | %.3f | – |",
+                cyw * std::sqrt(0.9), cyw * std::sqrt(1.9));
+  std::snprintf(finer, sizeof finer,
+                "| numerics.wall_slip = free-slip (D/Δx = 24 reference not run) | 24 | 0.080 | %.3f (-5.0 %%) | "
+                "%.3f (-5.0 %%) | – |",
+                0.95 * cyw * std::sqrt(0.9), 0.95 * cyw * std::sqrt(1.9));
+  EXPECT_TRUE(contains(section, coarse)) << section;
+  EXPECT_TRUE(contains(section, finer)) << section;
+  EXPECT_TRUE(contains(section, "| +5.7 % | 2 |")) << section;
+  // The reference ran at one level only: it has no row here.
+  EXPECT_FALSE(contains(section, "| reference (the D/Δx = 16 level case) |")) << section;
+}
+
 TEST(CampaignReport, TheCrownBase2DStudyGivesTheObservedOrderAndCutsALandedDroplet) {
   // bench/validation/crown_base_2d/report.py on three planar levels whose crown base is
   // R/D0 = t*^½ + 5 (dx/D0)², a second-order error: the observed order must come out as 2.00
