@@ -1143,7 +1143,7 @@ class Report:
             md.append(f"- {labels[c]}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
                       f"{c['H_c_max'] / c['D0']:.3f} at t* = {c['t_star_H_max']:.2f}{last}.")
         md += ["", "![crown base sensitivity](img/campaign_crown_base_sensitivity.png)", ""]
-        fig, ax = plt.subplots(figsize=(5.5, 4))
+        fig, ax = plt.subplots(figsize=(6, 6.5))
         for c in cases:
             f = fits[c]
             if not isinstance(f, str):
@@ -1153,7 +1153,8 @@ class Report:
             ax.loglog(x, yarin_weiss(delta) * np.sqrt(x), style, lw=0.8, label=f"Yarin–Weiss C √t*, δ = {delta:.3f}")
         ax.set(xlabel="t*", ylabel="R/D0 (crown base)", title="3-D crown base: a level case with inputs changed")
         ax.grid(alpha=0.3, which="both")
-        legend(ax, fontsize=6)
+        # Below the axes: with a row per study case the legend would cover the curves.
+        legend(ax, fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.12))
         fig.tight_layout()
         self.save(fig, "campaign_crown_base_sensitivity.png")
 
