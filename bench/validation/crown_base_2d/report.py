@@ -78,7 +78,8 @@ def sensitivity_section(folder, out):
           "viscosity ×¼ and ×4, the sound speed ×2 (c0 = 20 U: a quarter of the compressibility), no surface "
           "tension, no surface tension with the viscosity ×¼ and ×1/16 (both of Yarin–Weiss's assumptions), "
           "and a free-slip wall (`numerics.wall_slip`: no shear from the wall), at D/Δx = 25 and 35 (the "
-          "reference and the case without surface tension at ν ×¼ also at 50). R/D0 as above (the campaign's "
+          "reference and the case without surface tension at ν ×¼ also at 50), and that last case at 35 with the "
+          "sound speed ×2, with no density diffusion and with half of it (δ = 0.05; the solver's inviscid numerics). R/D0 as above (the campaign's "
           "frames); in brackets the change from the reference case of the same level.", ""]
     table, fits = cr.sensitivity_table(sorted(done, key=lambda c: (c.level, c["index"])),
                                        lambda c: ref.get(c.level), variant)

@@ -13,7 +13,9 @@
 # the sph_snapshot_csv program (cmake --build build/release --target sph_snapshot_csv).
 #
 # --sensitivity: also run sensitivity.json (the case at D/dx = 25 and 35 with the viscosity
-# x 1/4 and x 4, the sound speed x 2 and no surface tension: what the late base answers to)
+# x 1/4 and x 4, the sound speed x 2 and no surface tension: what the late base answers to;
+# and the ideal case, no surface tension at viscosity x 1/4, with the sound speed x 2 and with
+# no density diffusion or half of it)
 # into sensitivity_results/ (committed, resumable alike); the page shows it whenever that
 # table exists. About 12 min on one thread beside a two-thread 3-D case.
 #
