@@ -157,6 +157,16 @@ json wetCase(const std::string& name, const std::string& liquid, double rho, dou
               {"N_s_counted", splash ? std::round(k / 500.0) : 0.0}, {"time_series", ts}};
 }
 
+/// The level case a 3-D sensitivity study repeats (water at 3.5 m/s; its hash is the level's,
+/// so the study's first row is the level's own record).
+json studyLevelCase() {
+  json c = wetCase("wet_water_U3.5", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
+  c["hash"] = "aaaa";
+  c["c0"] = 35.0;
+  c["steps"] = 6000;
+  return c;
+}
+
 void writeTable(const fs::path& dir, const json& cases) {
   fs::create_directories(dir);
   std::ofstream(dir / "outcomes.json") << json{{"format", "sph-batch-outcomes"}, {"format_version", "1.1"},
@@ -672,13 +682,7 @@ TEST(CampaignReport, ASensitivityStudyIsReadAgainstTheLevelCaseItRepeats) {
   // record changes, give +10.0 % at the t* the fit covers and "–" after the base jumps, and
   // keep the study out of the level's targets.
   const fs::path d = workDir("sensitivity_3d");
-  const json level = [] {
-    json c = wetCase("wet_water_U3.5", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
-    c["hash"] = "aaaa";
-    c["c0"] = 35.0;
-    c["steps"] = 6000;
-    return c;
-  }();
+  const json level = studyLevelCase();
   const auto variant = [&](const std::string& name, const std::string& hash, double factor) {
     json c = level;
     c["case"] = name;
@@ -742,13 +746,7 @@ TEST(CampaignReport, AStudyCaseRunAtSeveralLevelsIsComparedLevelToLevel) {
   // δ^-1/4 alone would move it out by (0.1/0.08)^(1/4) - 1 = +5.7 %; and the finer study,
   // whose reference has not run, must name its row as the coarser study names the same case.
   const fs::path d = workDir("sensitivity_levels");
-  const json level = [] {
-    json c = wetCase("wet_water_U3.5", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
-    c["hash"] = "aaaa";
-    c["c0"] = 35.0;
-    c["steps"] = 6000;
-    return c;
-  }();
+  const json level = studyLevelCase();
   json slip = level;
   slip["case"] = "free_slip_U3.5";
   slip["hash"] = "bbbb";
