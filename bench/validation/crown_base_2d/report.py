@@ -79,7 +79,7 @@ def sensitivity_section(folder, out):
           "tension, no surface tension with the viscosity ×¼ and ×1/16 (both of Yarin–Weiss's assumptions), "
           "and a free-slip wall (`numerics.wall_slip`: no shear from the wall), at D/Δx = 25 and 35 (the "
           "reference and the case without surface tension at ν ×¼ also at 50), and that last case at 35 with the "
-          "sound speed ×2, with no density diffusion and with half of it (δ = 0.05; the solver's inviscid numerics). R/D0 as above (the campaign's "
+          "sound speed ×2, with no density diffusion, with half of it (δ = 0.05) and with a wider kernel (h = 1.6 Δx; the solver's inviscid numerics). R/D0 as above (the campaign's "
           "frames); in brackets the change from the reference case of the same level.", ""]
     table, fits = cr.sensitivity_table(sorted(done, key=lambda c: (c.level, c["index"])),
                                        lambda c: ref.get(c.level), variant)

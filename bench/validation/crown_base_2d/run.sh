@@ -15,7 +15,7 @@
 # --sensitivity: also run sensitivity.json (the case at D/dx = 25 and 35 with the viscosity
 # x 1/4 and x 4, the sound speed x 2 and no surface tension: what the late base answers to;
 # and the ideal case, no surface tension at viscosity x 1/4, with the sound speed x 2 and with
-# no density diffusion or half of it)
+# no density diffusion or half of it, and with h = 1.6 dx)
 # into sensitivity_results/ (committed, resumable alike); the page shows it whenever that
 # table exists. About 12 min on one thread beside a two-thread 3-D case.
 #
