@@ -56,11 +56,12 @@ target_compile_definitions(campaign_report_test PRIVATE
   SPH_CROWN_BASE_2D_REPORT="${PROJECT_SOURCE_DIR}/bench/validation/crown_base_2d/report.py"
   SPH_CAMPAIGN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs/campaign"
   SPH_IMPACT_BIN="$<TARGET_FILE_DIR:impact-fit>")
-# The crown sheet's thickness from snapshots needs the snapshot-to-CSV program of bench/.
+# The crown sheet's thickness and the crown base's jump condition from snapshots need the snapshot-to-CSV program of bench/.
 if(SPH_BUILD_BENCH)
   target_compile_definitions(campaign_report_test PRIVATE
     SPH_SNAPSHOT_CSV="$<TARGET_FILE:sph_snapshot_csv>"
-    SPH_SHEET_THICKNESS="${PROJECT_SOURCE_DIR}/bench/validation/sheet_thickness.py")
+    SPH_SHEET_THICKNESS="${PROJECT_SOURCE_DIR}/bench/validation/sheet_thickness.py"
+    SPH_CROWN_JUMP="${PROJECT_SOURCE_DIR}/bench/validation/crown_jump.py")
   add_dependencies(campaign_report_test sph_snapshot_csv)
 endif()
 # Section 9 of the report fits the impact model with impact-fit and maps it with impact-eval.

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -1020,6 +1021,120 @@ TEST(CampaignReport, TheSheetThicknessOfA3DCrownIsMeasuredFromSavesAndFromUnfold
   EXPECT_NEAR(std::stod(rows[1][2]), 6.0, 0.5) << slurp(d / "sheet.txt");
   EXPECT_EQ(rows[2][1], "1.9");
   EXPECT_NEAR(std::stod(rows[2][2]), 5.0, 0.5) << slurp(d / "sheet.txt");
+}
+
+/// The rows of a CSV with a header line (comment lines '#' skipped), each as column -> cell.
+std::vector<std::map<std::string, std::string>> csvByColumn(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(CampaignReport, TheCrownBaseIsComparedWithTheJumpConditionOfItsLamella) {
+  // bench/validation/crown_jump.py --record on five saves of a quarter domain built here, at
+  // t* = 1.0, 1.2, ..., 1.8: a lamella 3 spacings thick moving out at u = r / t up to its edge
+  // r_in / D0 = 0.6 + 0.2 t*; beyond it, up to the crown base R / D0 = 0.9 + 0.2 t* (the
+  // record's D_base / 2 at every frame), a slow foot 8 spacings thick at u = 0.1 U; beyond R
+  // the film, 6 spacings thick and at rest. The script must find the lamella's edge within
+  // 1.5 bins (3 Δx), read h_l / h_f = 1/2 (to the lattice's ±5 %) and u_l t / r_in = 1 less the
+  // half bin its two bins' mean lies inside the edge (0.9–1), give the base's speed 0.2 U and
+  // exponent 0.2 t* / R, the edge's speed 0.2 U to the bins' quantum (none at the first and
+  // the last file), and the jump
+  // condition's speed u_l √h_l / (√h_l + √h_f) from its own h_l and u_l; and draw the figure.
+  const fs::path d = workDir("crown_jump");
+  const double d0 = 2.0e-3, dx = d0 / 32.0, u = 2.0;
+  const double m = 1000.0 * dx * dx * dx;
+  const auto edge = [](double tStar) { return 0.6 + 0.2 * tStar; };  // r_in / D0
+  const auto base = [](double tStar) { return 0.9 + 0.2 * tStar; };  // R / D0
+  const auto frame = [&](double tStar) {
+    sph::ParticleSet p;
+    const double t = tStar * d0 / u;
+    const int n = static_cast<int>(std::ceil((base(tStar) + 0.4) * d0 / dx));
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, r = std::hypot(x, y);
+        const bool lamella = r < edge(tStar) * d0, foot = !lamella && r < base(tStar) * d0;
+        const int layers = lamella ? 3 : foot ? 8 : 6;
+        const double ur = lamella ? r / t : foot ? 0.1 * u : 0.0;
+        for (int k = 0; k < layers; ++k) {
+          p.addFluid({x, y, (k + 0.5) * dx}, sph::Vec3{ur * x / r, ur * y / r, 0.0}, m, 1000.0, 0);
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) p.addWall({(i + 0.5) * dx, (j + 0.5) * dx, -0.5 * dx}, m, 1000.0);
+    }
+    return p;
+  };
+  // The record: frames every 0.1 t* from the first (t[0] < 0: a file holds the time since
+  // the first frame), the base's D_base at each from contact on.
+  const double t0 = -0.1 * d0 / u;
+  json ts{{"t", json::array()}, {"t_star", json::array()}, {"D_base", json::array()}};
+  for (int k = 0; k <= 25; ++k) {
+    const double tStar = -0.1 + 0.1 * k;
+    ts["t_star"].push_back(tStar);
+    ts["t"].push_back(t0 + tStar * d0 / u);
+    ts["D_base"].push_back(tStar < 0 ? json(nullptr) : json(2.0 * base(tStar) * d0));
+  }
+  const json record{{"row", {{"case", "ideal_3d"}, {"dx", dx}, {"D0", d0}, {"h_f", 6 * dx}, {"U", u},
+                             {"dimension", 3}, {"resolution", 32}}},
+                    {"time_series", ts}};
+  std::ofstream(d / "record.json") << record.dump(1);
+  std::string files;
+  for (int s = 0; s < 5; ++s) {
+    const double tStar = 1.0 + 0.2 * s;
+    const fs::path f = d / ("save_" + std::to_string(s) + ".h5");
+    sph::io::writeCheckpoint(f, frame(tStar), tStar * d0 / u - t0, 100 * s, "{}");
+    files.append(" ").append(f.string());
+  }
+  const std::string cmd = kPython + " " + SPH_CROWN_JUMP + " --record " + (d / "record.json").string() + files +
+                          " --csv-tool " + SPH_SNAPSHOT_CSV + " -o " + (d / "jump.csv").string() + " --figure " +
+                          (d / "foot.png").string();
+  ASSERT_EQ(run(cmd, d / "jump.txt"), 0) << slurp(d / "jump.txt");
+  const auto rows = csvByColumn(d / "jump.csv");
+  ASSERT_EQ(rows.size(), 5u) << slurp(d / "jump.csv");
+  for (std::size_t s = 0; s < rows.size(); ++s) {
+    const auto& row = rows[s];
+    const auto num = [&](const char* c) { return std::stod(row.at(c)); };
+    const double tStar = 1.0 + 0.2 * static_cast<double>(s);
+    SCOPED_TRACE("t* = " + row.at("t_star") + "\n" + slurp(d / "jump.txt"));
+    EXPECT_NEAR(num("t_star"), tStar, 1e-9);
+    EXPECT_EQ(row.at("case"), "ideal_3d");
+    EXPECT_NEAR(num("R_D0"), base(tStar), 1e-4);
+    EXPECT_NEAR(num("r_in_D0"), edge(tStar), 3 * dx / d0);
+    EXPECT_NEAR(num("foot_D0"), num("R_D0") - num("r_in_D0"), 1e-4);
+    EXPECT_NEAR(num("hl_hf"), 0.5, 0.025);
+    EXPECT_NEAR(num("hl_dx"), 6 * num("hl_hf"), 1e-3);
+    EXPECT_GT(num("ul_t_r"), 0.9);
+    EXPECT_LT(num("ul_t_r"), 1.0);
+    EXPECT_NEAR(num("Rdot_U"), 0.2, 1e-3);
+    EXPECT_NEAR(num("n_out"), 0.2 * tStar / base(tStar), 1e-3);
+    // r_in moves in whole bins (2 Δx = 0.0625 D0) over windows of 0.4 t*; the first and the
+    // last file have a neighbour on one side only, too few for a slope.
+    if (s == 0 || s + 1 == rows.size()) {
+      EXPECT_TRUE(std::isnan(num("rdot_in_U")));
+    } else {
+      EXPECT_NEAR(num("rdot_in_U"), 0.2, 0.1);
+    }
+    const double h = num("hl_hf"), jump = num("ul_U") * std::sqrt(h) / (std::sqrt(h) + 1.0);
+    EXPECT_NEAR(num("Rdot_jump_U"), jump, 2e-3);
+    EXPECT_NEAR(num("n_jump"), jump * tStar / num("r_in_D0"), 2e-3);
+  }
+  EXPECT_GT(fs::file_size(d / "foot.png"), 1000u);
 }
 #endif
 
