@@ -47,8 +47,10 @@ The measurement, per particle file (3-D, z up, r = √(x² + y²)):
      annulus' area) and mean radial velocity, in bins of 2 Δx from 0.2 R to R;
   3. r_in is the bin where the radial velocity peaks (inside it the lamella accelerates
      outward, outside it the foot slows it down); h_l and u_l are the mean of that bin and
-     the one inside it. A lamella under a spacing thick (hl_dx < 1) is no longer a
-     continuous layer of particles: the reading then is of its remains;
+     the one inside it. The lamella is "whole" (column whole = 1) when every bin from 0.2 R
+     to r_in holds at least a layer (h ≥ Δx): a layer thinner than a particle is no longer a
+     layer, it breaks into stray particles, and a broken lamella's reading is of its remains
+     or of the foot;
   4. the speeds: the slope of a straight line through R(t) over the record's frames within
      ±0.3 t* of t, and through r_in(t) over the files within ±0.3 t* (or the files' spacing,
      when that is wider) — R and r_in are read on particles, so a single frame's difference
@@ -63,13 +65,12 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from sheet_thickness import angular_span, main_body, read_particles  # noqa: E402
+from sheet_thickness import angular_span, main_body, read_particles, record_frame  # noqa: E402
 
 SLOPE_HALF_WIDTH = 0.3      # a speed from the frames within this many t* of the file's
 FIGURE_TIMES = (1.5, 3.0, 4.0)  # the figure's panels: the files nearest these t*
 SLICES = {}                 # t* -> the plane y ≈ 0 of that file, for the figure
 FIRST_T_STAR = 0.5          # frames before this (the crown forming) are not read
-FRAME_TOL = 0.051
 BIN_DX = 2.0                # radial bins of this many spacings
 INNER_FROM = 0.2            # the lamella is searched from this fraction of R outward
 
@@ -82,10 +83,9 @@ def radial_profile(r, vr, radius, dx, span):
     centres, thick, vel = [], [], []
     for lo, hi in zip(edges[:-1], edges[1:]):
         sel = (r >= lo) & (r < hi)
-        if sel.any():
-            centres.append(0.5 * (lo + hi))
-            thick.append(sel.sum() * dx ** 3 / (0.5 * span * (hi * hi - lo * lo)))
-            vel.append(vr[sel].mean())
+        centres.append(0.5 * (lo + hi))
+        thick.append(sel.sum() * dx ** 3 / (0.5 * span * (hi * hi - lo * lo)))
+        vel.append(vr[sel].mean() if sel.any() else np.nan)  # an empty bin: no velocity
     return np.array(centres), np.array(thick), np.array(vel)
 
 
@@ -124,11 +124,15 @@ def measure(d, rec, k):
     r = np.hypot(pts[:, 0], pts[:, 1])
     vr = (pts[:, 0] * vel[:, 0] + pts[:, 1] * vel[:, 1]) / np.maximum(r, 1e-30)
     centres, thick, speed = radial_profile(r, vr, radius, dx, angular_span(pts[:, 0], pts[:, 1], dx))
-    if len(centres) < 3:
+    if np.isfinite(speed).sum() < 3:
         return None
-    i = int(np.argmax(speed))
-    if i == 0:
+    i = int(np.nanargmax(speed))
+    if i == 0 or not np.isfinite(speed[i - 1]):
         return None
+    # A lamella is whole when every bin from 0.2 R to its edge holds at least a layer of
+    # particles; once it has broken, the peak may be in the foot and the reading is not of a
+    # lamella.
+    whole = bool(np.all(thick[:i + 1] >= dx))
     r_in = float(centres[i])
     h_l = float(thick[i - 1:i + 1].mean())
     u_l = float(speed[i - 1:i + 1].mean())
@@ -138,7 +142,7 @@ def measure(d, rec, k):
     cut = (pts[:, 1] >= 0) & (pts[:, 1] < dx) & (pts[:, 0] > 0)
     SLICES[t_star] = (pts[cut, 0] / d0, pts[cut, 2] / d0, vr[cut] / u, radius / d0, r_in / d0, hf / d0)
     return dict(resolution=int(round(row["resolution"])), t_star=t_star, R_D0=radius / d0, r_in_D0=r_in / d0,
-                foot_D0=(radius - r_in) / d0, foot_dx=(radius - r_in) / dx, hl_hf=h_l / hf, hl_dx=h_l / dx, ul_U=u_l / u,
+                foot_D0=(radius - r_in) / d0, foot_dx=(radius - r_in) / dx, whole=int(whole), hl_hf=h_l / hf, hl_dx=h_l / dx, ul_U=u_l / u,
                 ul_t_r=u_l * t / r_in, Rdot_jump_U=jump_speed(h_l, u_l, hf) / u,
                 n_jump=jump_speed(h_l, u_l, hf) * t / r_in, case=row["case"])
 
@@ -164,7 +168,7 @@ def with_speeds(rows, rec):
         x["n_in"] = float("nan") if s_in is None else s_in * x["t_star"] / x["r_in_D0"]
         print(f"{x['case']}, D/dx = {x['resolution']}, t* = {x['t_star']:.2f}: R/D0 {x['R_D0']:.3f}, "
               f"lamella edge r_in/D0 {x['r_in_D0']:.3f} (foot {x['foot_D0']:.3f} D0 = {x['foot_dx']:.1f} dx); "
-              f"h_l/h_f {x['hl_hf']:.2f} ({x['hl_dx']:.2f} dx), u_l/U {x['ul_U']:.3f} (u_l t/r_in {x['ul_t_r']:.2f}); "
+              f"{'whole' if x['whole'] else 'broken'}, h_l/h_f {x['hl_hf']:.2f} ({x['hl_dx']:.2f} dx), u_l/U {x['ul_U']:.3f} (u_l t/r_in {x['ul_t_r']:.2f}); "
               f"speeds/U: R {x['Rdot_U']:.3f}, r_in {x['rdot_in_U']:.3f}, jump {x['Rdot_jump_U']:.3f}; "
               f"n: R {x['n_out']:.2f}, r_in {x['n_in']:.2f}, jump {x['n_jump']:.2f}")
     return rows
@@ -195,16 +199,12 @@ def from_run(run, tool):
 def from_files(record_path, files, tool):
     """Rows of the given particle files of one case, each at the record's frame of its time."""
     rec = json.loads(pathlib.Path(record_path).read_text())
-    row, ts = rec["row"], rec["time_series"]
-    # A file holds the simulation's time, which starts at the first frame (t[0] < 0: the
-    # drop falls through its gap first); the series' t is the time since contact.
-    t_sim = np.asarray(ts["t"], float) - ts["t"][0]
     rows = []
     for f in files:
         header, d = read_particles(tool, f)
         time = float(header["time_s"])
-        k = int(np.argmin(np.abs(t_sim - time)))
-        if abs(t_sim[k] - time) > FRAME_TOL * row["D0"] / row["U"]:
+        k = record_frame(rec, time)
+        if k is None:
             print(f"crown_jump: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
             continue
         out = measure(d, rec, k)
@@ -242,7 +242,7 @@ def figure(path, title):
     print(f"crown_jump: figure -> {path}")
 
 
-COLUMNS = ("resolution", "t_star", "R_D0", "r_in_D0", "foot_D0", "foot_dx", "hl_hf", "hl_dx", "ul_U", "ul_t_r",
+COLUMNS = ("resolution", "t_star", "R_D0", "r_in_D0", "foot_D0", "foot_dx", "whole", "hl_hf", "hl_dx", "ul_U", "ul_t_r",
            "Rdot_U", "rdot_in_U", "Rdot_jump_U", "n_out", "n_in", "n_jump", "case")
 
 

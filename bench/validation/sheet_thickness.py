@@ -185,22 +185,30 @@ def from_run(run, tool):
     return rows
 
 
+def record_frame(rec, time):
+    """The frame of a case's record that a particle file holding the simulation's time `time`
+    (s) was taken at, or None when no frame lies within FRAME_TOL t* of it. The series' t is
+    the time since contact; a file holds the simulation's time, which starts at the first
+    frame (t[0] < 0: the drop falls through its gap first)."""
+    ts = rec["time_series"]
+    t_sim = np.asarray(ts["t"], float) - ts["t"][0]
+    k = int(np.argmin(np.abs(t_sim - time)))
+    return k if abs(t_sim[k] - time) <= FRAME_TOL * rec["row"]["D0"] / rec["row"]["U"] else None
+
+
 def from_files(record_path, files, tool):
     """Rows of the given particle files of one case, each at the record's frame of its time."""
     rec = json.loads(pathlib.Path(record_path).read_text())
     r, ts = rec["row"], rec["time_series"]
-    # The series' t is the time since contact; a file holds the simulation's time, which
-    # starts at the first frame (t[0] < 0: the drop falls through its gap first).
-    t_sim = np.asarray(ts["t"], float) - ts["t"][0]
     rows = []
     for f in files:
         header, d = read_particles(tool, f)
         time = float(header["time_s"])
-        k = int(np.argmin(np.abs(t_sim - time)))
-        t_star = ts["t_star"][k]
-        if abs(t_sim[k] - time) > FRAME_TOL * r["D0"] / r["U"]:
+        k = record_frame(rec, time)
+        if k is None:
             print(f"sheet_thickness: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
             continue
+        t_star = ts["t_star"][k]
         sides = measure(d, r["dx"], r["h_f"], int(r["dimension"]))
         if sides:
             rows.append(row(r["case"], r["resolution"], t_star, sides, r["dx"], r["D0"]))

@@ -1045,30 +1045,33 @@ std::vector<std::map<std::string, std::string>> csvByColumn(const fs::path& csv)
 }
 
 TEST(CampaignReport, TheCrownBaseIsComparedWithTheJumpConditionOfItsLamella) {
-  // bench/validation/crown_jump.py --record on five saves of a quarter domain built here, at
-  // t* = 1.0, 1.2, ..., 1.8: a lamella 3 spacings thick moving out at u = r / t up to its edge
+  // bench/validation/crown_jump.py --record on six saves of a quarter domain built here, at
+  // t* = 1.0, 1.2, ..., 2.0: a lamella 3 spacings thick moving out at u = r / t up to its edge
   // r_in / D0 = 0.6 + 0.2 t*; beyond it, up to the crown base R / D0 = 0.9 + 0.2 t* (the
   // record's D_base / 2 at every frame), a slow foot 8 spacings thick at u = 0.1 U; beyond R
-  // the film, 6 spacings thick and at rest. The script must find the lamella's edge within
+  // the film, 6 spacings thick and at rest. In the last save the lamella has a dry ring at
+  // 0.3 D0 < r < 0.4 D0, so it is no longer whole. The script must find the lamella's edge within
   // 1.5 bins (3 Δx), read h_l / h_f = 1/2 (to the lattice's ±5 %) and u_l t / r_in = 1 less the
   // half bin its two bins' mean lies inside the edge (0.9–1), give the base's speed 0.2 U and
   // exponent 0.2 t* / R, the edge's speed 0.2 U to the bins' quantum (none at the first and
   // the last file), and the jump
-  // condition's speed u_l √h_l / (√h_l + √h_f) from its own h_l and u_l; and draw the figure.
+  // condition's speed u_l √h_l / (√h_l + √h_f) from its own h_l and u_l, say which lamella is
+  // whole; and draw the figure.
   const fs::path d = workDir("crown_jump");
   const double d0 = 2.0e-3, dx = d0 / 32.0, u = 2.0;
   const double m = 1000.0 * dx * dx * dx;
   const auto edge = [](double tStar) { return 0.6 + 0.2 * tStar; };  // r_in / D0
   const auto base = [](double tStar) { return 0.9 + 0.2 * tStar; };  // R / D0
-  const auto frame = [&](double tStar) {
+  const auto frame = [&](double tStar, bool broken) {
     sph::ParticleSet p;
     const double t = tStar * d0 / u;
     const int n = static_cast<int>(std::ceil((base(tStar) + 0.4) * d0 / dx));
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, r = std::hypot(x, y);
+        const bool dry = broken && r > 0.3 * d0 && r < 0.4 * d0;
         const bool lamella = r < edge(tStar) * d0, foot = !lamella && r < base(tStar) * d0;
-        const int layers = lamella ? 3 : foot ? 8 : 6;
+        const int layers = dry ? 0 : lamella ? 3 : foot ? 8 : 6;
         const double ur = lamella ? r / t : foot ? 0.1 * u : 0.0;
         for (int k = 0; k < layers; ++k) {
           p.addFluid({x, y, (k + 0.5) * dx}, sph::Vec3{ur * x / r, ur * y / r, 0.0}, m, 1000.0, 0);
@@ -1095,10 +1098,10 @@ TEST(CampaignReport, TheCrownBaseIsComparedWithTheJumpConditionOfItsLamella) {
                     {"time_series", ts}};
   std::ofstream(d / "record.json") << record.dump(1);
   std::string files;
-  for (int s = 0; s < 5; ++s) {
+  for (int s = 0; s < 6; ++s) {
     const double tStar = 1.0 + 0.2 * s;
     const fs::path f = d / ("save_" + std::to_string(s) + ".h5");
-    sph::io::writeCheckpoint(f, frame(tStar), tStar * d0 / u - t0, 100 * s, "{}");
+    sph::io::writeCheckpoint(f, frame(tStar, s == 5), tStar * d0 / u - t0, 100 * s, "{}");
     files.append(" ").append(f.string());
   }
   const std::string cmd = kPython + " " + SPH_CROWN_JUMP + " --record " + (d / "record.json").string() + files +
@@ -1106,7 +1109,7 @@ TEST(CampaignReport, TheCrownBaseIsComparedWithTheJumpConditionOfItsLamella) {
                           (d / "foot.png").string();
   ASSERT_EQ(run(cmd, d / "jump.txt"), 0) << slurp(d / "jump.txt");
   const auto rows = csvByColumn(d / "jump.csv");
-  ASSERT_EQ(rows.size(), 5u) << slurp(d / "jump.csv");
+  ASSERT_EQ(rows.size(), 6u) << slurp(d / "jump.csv");
   for (std::size_t s = 0; s < rows.size(); ++s) {
     const auto& row = rows[s];
     const auto num = [&](const char* c) { return std::stod(row.at(c)); };
@@ -1117,6 +1120,7 @@ TEST(CampaignReport, TheCrownBaseIsComparedWithTheJumpConditionOfItsLamella) {
     EXPECT_NEAR(num("R_D0"), base(tStar), 1e-4);
     EXPECT_NEAR(num("r_in_D0"), edge(tStar), 3 * dx / d0);
     EXPECT_NEAR(num("foot_D0"), num("R_D0") - num("r_in_D0"), 1e-4);
+    EXPECT_EQ(row.at("whole"), s == 5 ? "0" : "1");
     EXPECT_NEAR(num("hl_hf"), 0.5, 0.025);
     EXPECT_NEAR(num("hl_dx"), 6 * num("hl_hf"), 1e-3);
     EXPECT_GT(num("ul_t_r"), 0.9);
