@@ -2,8 +2,9 @@
 """Does the crown base move as the kinematic discontinuity its own lamella sets?
 (docs/validation.md §3, "Why the ideal crown base grows slower than √t".)
 
-The crown base is a kinematic discontinuity between the lamella spreading from the drop
-(thickness h_l, radial velocity u_l) and the film ahead of it (h_f, u_f). In the base's frame
+In Yarin–Weiss's theory the crown base is a kinematic discontinuity between the lamella
+spreading from the drop (thickness h_l, radial velocity u_l) and the film ahead of it (h_f,
+u_f). In the base's frame
 the two streams meet and turn up into the sheet; without surface tension, gravity and the
 sheet's own inertia, the radial momentum they bring in balances (Yarin & Weiss, J. Fluid
 Mech. 283, 141 (1995); Roisman & Tropea, J. Fluid Mech. 472, 373 (2002), with σ = 0):
@@ -141,16 +142,17 @@ def measure(d, rec, k):
     # The plane y ≈ 0, x > 0 for the figure: in a quarter domain the mirror plane's side.
     cut = (pts[:, 1] >= 0) & (pts[:, 1] < dx) & (pts[:, 0] > 0)
     SLICES[t_star] = (pts[cut, 0] / d0, pts[cut, 2] / d0, vr[cut] / u, radius / d0, r_in / d0, hf / d0)
-    return dict(resolution=int(round(row["resolution"])), t_star=t_star, R_D0=radius / d0, r_in_D0=r_in / d0,
-                foot_D0=(radius - r_in) / d0, foot_dx=(radius - r_in) / dx, whole=int(whole), hl_hf=h_l / hf, hl_dx=h_l / dx, ul_U=u_l / u,
-                ul_t_r=u_l * t / r_in, Rdot_jump_U=jump_speed(h_l, u_l, hf) / u,
-                n_jump=jump_speed(h_l, u_l, hf) * t / r_in, case=row["case"])
+    jump = jump_speed(h_l, u_l, hf)
+    return dict(resolution=int(round(row["resolution"])), t_star=t_star, R_D0=radius / d0,
+                r_in_D0=r_in / d0, foot_D0=(radius - r_in) / d0, foot_dx=(radius - r_in) / dx,
+                whole=int(whole), hl_hf=h_l / hf, hl_dx=h_l / dx, ul_U=u_l / u, ul_t_r=u_l * t / r_in,
+                Rdot_jump_U=jump / u, n_jump=jump * t / r_in, case=row["case"])
 
 
 def with_speeds(rows, rec):
-    """Add to each row (of one case, sorted in time) the measured speeds of the base's outer
-    foot (from the record's D_base series, every frame) and of the lamella's edge r_in (from
-    the rows themselves), and the local exponents n = Ṙ t / R they give."""
+    """Add to each row (of one case, sorted in time) the measured speeds of the record's base R
+    (the foot's toe; from the D_base series, every frame) and of the lamella's edge r_in (the
+    heel; from the rows themselves), and the local exponents n = Ṙ t / R they give."""
     ts = rec["time_series"]
     d0 = rec["row"]["D0"]
     r_out = [np.nan if v is None else 0.5 * v / d0 for v in ts["D_base"]]
