@@ -57,7 +57,6 @@ The measurement, per particle file (3-D, z up, r = √(x² + y²)):
      when that is wider) — R and r_in are read on particles, so a single frame's difference
      is a whole spacing or none.
 """
-import argparse
 import json
 import math
 import pathlib
@@ -66,7 +65,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from sheet_thickness import angular_span, main_body, read_particles, record_frame  # noqa: E402
+from sheet_thickness import (angular_span, main_body, particle_file_arguments, read_inputs,  # noqa: E402
+                             read_particles, record_frame)
 
 SLOPE_HALF_WIDTH = 0.3      # a speed from the frames within this many t* of the file's
 FIGURE_TIMES = (1.5, 3.0, 4.0)  # the figure's panels: the files nearest these t*
@@ -249,20 +249,10 @@ COLUMNS = ("resolution", "t_star", "R_D0", "r_in_D0", "foot_D0", "foot_dx", "who
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+", help="a sph-batch output folder run with --snapshots, or with --record "
-                                              "the particle files (snapshots, checkpoints) of that case")
-    ap.add_argument("--record", help="the case record (DIR/cases/<hash>.json) of the particle files given")
-    ap.add_argument("--csv-tool", required=True, help="the sph_snapshot_csv program")
-    ap.add_argument("-o", "--out", required=True, help="CSV to write")
+    ap = particle_file_arguments(__doc__)
     ap.add_argument("--figure", help="also draw the plane y ≈ 0 at t* ≈ 1.5, 3, 4 to this PNG")
     args = ap.parse_args()
-    if args.record:
-        rows = from_files(args.record, args.inputs, args.csv_tool)
-    elif len(args.inputs) == 1:
-        rows = from_run(pathlib.Path(args.inputs[0]), args.csv_tool)
-    else:
-        ap.error("several inputs need --record (they are the particle files of one case)")
+    rows = read_inputs(ap, args, from_files, from_run)
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w") as f:

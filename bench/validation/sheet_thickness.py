@@ -215,20 +215,32 @@ def from_files(record_path, files, tool):
     return sorted(rows, key=lambda x: x[2])
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def particle_file_arguments(doc):
+    """The command line of a script that reads particle files (this one, crown_jump.py): a
+    batch run with snapshots, or with --record the particle files of one case."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("inputs", nargs="+", help="a sph-batch output folder run with --snapshots, or with --record "
                                               "the particle files (snapshots, checkpoints) of that case")
     ap.add_argument("--record", help="the case record (DIR/cases/<hash>.json) of the particle files given")
     ap.add_argument("--csv-tool", required=True, help="the sph_snapshot_csv program")
     ap.add_argument("-o", "--out", required=True, help="CSV to write")
-    args = ap.parse_args()
+    return ap
+
+
+def read_inputs(ap, args, files_reader, run_reader):
+    """The rows of the inputs the command line named: files_reader(record, files, tool) for
+    particle files with --record, run_reader(run folder, tool) for one batch run."""
     if args.record:
-        rows = from_files(args.record, args.inputs, args.csv_tool)
-    elif len(args.inputs) == 1:
-        rows = from_run(pathlib.Path(args.inputs[0]), args.csv_tool)
-    else:
-        ap.error("several inputs need --record (they are the particle files of one case)")
+        return files_reader(args.record, args.inputs, args.csv_tool)
+    if len(args.inputs) == 1:
+        return run_reader(pathlib.Path(args.inputs[0]), args.csv_tool)
+    ap.error("several inputs need --record (they are the particle files of one case)")
+
+
+def main():
+    ap = particle_file_arguments(__doc__)
+    args = ap.parse_args()
+    rows = read_inputs(ap, args, from_files, from_run)
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.open("w") as f:
