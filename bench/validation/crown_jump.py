@@ -65,8 +65,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from sheet_thickness import (angular_span, main_body, particle_file_arguments, read_inputs,  # noqa: E402
-                             read_particles, record_frame)
+from sheet_thickness import (angular_span, files_at_frames, main_body,  # noqa: E402
+                             particle_file_arguments, read_inputs, read_particles)
 
 SLOPE_HALF_WIDTH = 0.3      # a speed from the frames within this many t* of the file's
 FIGURE_TIMES = (1.5, 3.0, 4.0)  # the figure's panels: the files nearest these t*
@@ -200,19 +200,12 @@ def from_run(run, tool):
 
 def from_files(record_path, files, tool):
     """Rows of the given particle files of one case, each at the record's frame of its time."""
-    rec = json.loads(pathlib.Path(record_path).read_text())
-    rows = []
-    for f in files:
-        header, d = read_particles(tool, f)
-        time = float(header["time_s"])
-        k = record_frame(rec, time)
-        if k is None:
-            print(f"crown_jump: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
-            continue
+    rows, rec = [], None
+    for rec, k, d in files_at_frames(record_path, files, tool, "crown_jump"):
         out = measure(d, rec, k)
         if out:
             rows.append(out)
-    return with_speeds(sorted(rows, key=lambda x: x["t_star"]), rec)
+    return with_speeds(sorted(rows, key=lambda x: x["t_star"]), rec) if rows else []
 
 
 def figure(path, title):

@@ -196,19 +196,26 @@ def record_frame(rec, time):
     return k if abs(t_sim[k] - time) <= FRAME_TOL * rec["row"]["D0"] / rec["row"]["U"] else None
 
 
-def from_files(record_path, files, tool):
-    """Rows of the given particle files of one case, each at the record's frame of its time."""
+def files_at_frames(record_path, files, tool, script):
+    """(record, frame, particles) of each particle file of one case, at the record's frame of
+    the time it holds; a file at no frame is skipped with a line on stderr naming `script`."""
     rec = json.loads(pathlib.Path(record_path).read_text())
-    r, ts = rec["row"], rec["time_series"]
-    rows = []
     for f in files:
         header, d = read_particles(tool, f)
         time = float(header["time_s"])
         k = record_frame(rec, time)
         if k is None:
-            print(f"sheet_thickness: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
+            print(f"{script}: {f}: time {time:.6g} s is no frame of the record, skipped", file=sys.stderr)
             continue
-        t_star = ts["t_star"][k]
+        yield rec, k, d
+
+
+def from_files(record_path, files, tool):
+    """Rows of the given particle files of one case, each at the record's frame of its time."""
+    rows = []
+    for rec, k, d in files_at_frames(record_path, files, tool, "sheet_thickness"):
+        r = rec["row"]
+        t_star = rec["time_series"]["t_star"][k]
         sides = measure(d, r["dx"], r["h_f"], int(r["dimension"]))
         if sides:
             rows.append(row(r["case"], r["resolution"], t_star, sides, r["dx"], r["D0"]))
