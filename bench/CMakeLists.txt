@@ -23,3 +23,6 @@ sph_add_report(sph_film_at_rest validation/film_at_rest.cpp)
 # (bench/validation/sheet_thickness.py).
 sph_add_report(sph_snapshot_csv validation/snapshot_to_csv.cpp)
 target_link_libraries(sph_snapshot_csv PRIVATE sph::io)
+# The crown of a batch case measured again on its snapshots or saves, with today's definitions.
+sph_add_report(sph_crown_remeasure validation/crown_remeasure.cpp)
+target_link_libraries(sph_crown_remeasure PRIVATE sph::io)

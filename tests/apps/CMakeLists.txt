@@ -19,6 +19,11 @@ if(SPH_ENABLE_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(sph_batch_test PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(sph_batch_test sph-batch)
+# The crown measured again on a batch's snapshots needs sph_crown_remeasure of bench/.
+if(SPH_BUILD_BENCH)
+  target_compile_definitions(sph_batch_test PRIVATE SPH_CROWN_REMEASURE="$<TARGET_FILE:sph_crown_remeasure>")
+  add_dependencies(sph_batch_test sph_crown_remeasure)
+endif()
 
 # The validation campaign's report generator end to end (issue 7): a tiny 2-D slice through
 # sph-batch and bench/validation/campaign_report.py, and fixture tables whose pass/fail it must

@@ -435,6 +435,51 @@ TEST(SphBatch, EachRowNamesTheBuildThatMadeItsRecord) {
   EXPECT_EQ(json::parse(slurp(older))["format_version"], "1.2");  // the record's own format is unchanged
 }
 
+#if defined(SPH_CROWN_REMEASURE)
+// sph_crown_remeasure (bench/validation/crown_remeasure.cpp) measures the crown again on the
+// snapshots a batch left: with the definitions sph-batch measured with, it gives the record's
+// crown frame by frame, on the whole domain and between mirror planes (unfolded as sph-batch
+// unfolds them). The case's crown has a lamella's edge (D_lamella) in some frames.
+TEST(SphBatch, TheCrownMeasuredAgainOnTheSnapshotsIsTheRecordsFrameByFrame) {
+  const fs::path d = workDir("crown_remeasure");
+  const std::string batch = (kCases / "mid_case_batch.json").string();
+  ASSERT_EQ(run(batch + " -o " + (d / "run").string() + " --threads 1 --snapshots --checkpoint-every 0", d / "run.txt"), 0)
+      << slurp(d / "run.txt");
+  const auto rows = table(d / "run" / "outcomes.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t row : {1u, 2u}) {
+    const std::string name = cellOf(rows, row, "case");
+    const fs::path record = d / "run" / "cases" / (cellOf(rows, row, "hash") + ".json");
+    std::string files;
+    for (const auto& e : fs::directory_iterator(d / "run" / "snapshots" / name / "snapshots")) {
+      files.append(" \"").append(e.path().string()).append("\"");
+    }
+    const fs::path csv = d / (name + ".csv");
+    const std::string cmd = std::string(SPH_SANITIZER_ENV) + "\"" + SPH_CROWN_REMEASURE + "\" \"" + record.string() +
+                            "\"" + files + " -o \"" + csv.string() + "\" > \"" + (d / "tool.txt").string() + "\" 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "tool.txt");
+    const json ts = json::parse(slurp(record))["time_series"];
+    const auto measured = table(csv);
+    ASSERT_EQ(measured.size(), 18u) << name;  // the header and 17 snapshots
+    auto value = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
+    auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::abs(a - b) <= 1e-9 * std::abs(b); };
+    std::size_t withEdge = 0;
+    for (std::size_t r = 1; r < measured.size(); ++r) {
+      const double t = std::stod(cellOf(measured, r, "t"));
+      std::size_t k = 0;
+      while (k < ts["t"].size() && std::abs(value(ts["t"][k]) - t) > 1e-12) ++k;
+      ASSERT_LT(k, ts["t"].size()) << name << ": no frame at t = " << t;
+      for (const char* col : {"H_c", "D_base", "D_lamella"}) {
+        const double a = std::stod(cellOf(measured, r, col)), b = value(ts[col][k]);
+        EXPECT_TRUE(same(a, b)) << name << ", t = " << t << ", " << col << ": measured again " << a << ", record " << b;
+      }
+      if (!ts["D_lamella"][k].is_null()) ++withEdge;
+    }
+    EXPECT_GE(withEdge, 3u) << name << ": the comparison needs frames with a lamella's edge";
+  }
+}
+#endif
+
 #if defined(SPH_MPIEXEC)
 TEST(SphBatch, TwoMpiRanksGiveTheSerialTables) {
   const std::string mpiexec = SPH_MPIEXEC;

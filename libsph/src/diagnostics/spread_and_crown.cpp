@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -76,6 +77,42 @@ Real coverageFront(const std::vector<std::pair<Real, Real>>& offsets, Real dx, R
   return (static_cast<Real>(*last) + 0.5 + past) * dx;
 }
 
+/// Radius [m] of the lamella's edge inside the crown base radius `base` (see
+/// Crown::lamellaEdgeDiameter): the centre of the annulus of the main body's particles with the
+/// largest mean radial velocity, over annuli [lo, lo + w) from lo = lamellaSearchFrom·base
+/// that end at or inside `base`.
+std::optional<Real> lamellaEdgeRadius(const SnapshotView& view, std::span<const std::uint32_t> members,
+                                      const ImpactGeometry& geometry, const OutcomeSettings& settings, Real base) {
+  const Real width = settings.lamellaBinFactor * geometry.dx;
+  const Real from = settings.lamellaSearchFrom * base;
+  if (!(base - from >= width)) return std::nullopt;  // not one whole annulus
+  const auto bins = static_cast<std::size_t>(std::floor((base - from) / width * (1.0 + 1e-12)));
+  std::vector<Real> sum(bins, 0.0);
+  std::vector<std::size_t> count(bins, 0);
+  const int up = view.vertical();
+  for (const auto i : members) {
+    Vec3 d = view.separation(view.x[i], geometry.axis);
+    d[up] = 0.0;
+    if (view.dims() == 2) d.z() = 0.0;
+    const Real r = d.norm();
+    if (r < from || !(r > 0.0)) continue;
+    const auto k = static_cast<std::size_t>(std::floor((r - from) / width));
+    if (k >= bins) continue;
+    sum[k] += view.v[i].dot(d) / r;  // the radial (horizontal, outward) velocity
+    ++count[k];
+  }
+  std::optional<std::size_t> peak;
+  std::size_t filled = 0;
+  for (std::size_t k = 0; k < bins; ++k) {
+    if (count[k] == 0) continue;
+    ++filled;
+    const Real mean = sum[k] / static_cast<Real>(count[k]);
+    if (!peak || mean > sum[*peak] / static_cast<Real>(count[*peak])) peak = k;
+  }
+  if (filled < 3 || *peak == 0 || count[*peak - 1] == 0) return std::nullopt;
+  return from + (static_cast<Real>(*peak) + 0.5) * width;
+}
+
 }  // namespace
 
 Real contactDiameter(const SnapshotView& view, const LiquidBodies& bodies, const MainBody& main,
@@ -147,7 +184,14 @@ std::optional<Crown> crownGeometry(const SnapshotView& view, const LiquidBodies&
   }
   crown.height = zTop - hf;
   crown.topDiameter = 2.0 * sumR / static_cast<Real>(inBand);
-  if (rBase) crown.baseDiameter = 2.0 * *rBase;
+  if (rBase) {
+    crown.baseDiameter = 2.0 * *rBase;
+    if (geometry.wetWall()) {
+      if (const auto edge = lamellaEdgeRadius(view, members, geometry, settings, *rBase)) {
+        crown.lamellaEdgeDiameter = 2.0 * *edge;
+      }
+    }
+  }
   return crown;
 }
 

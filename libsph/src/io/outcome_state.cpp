@@ -165,6 +165,7 @@ json toJson(const FrameOutcome& f) {
     crown = {{"height", real(f.crown->height)},
              {"top_diameter", real(f.crown->topDiameter)},
              {"base_diameter", optionalReal(f.crown->baseDiameter)},
+             {"lamella_edge_diameter", optionalReal(f.crown->lamellaEdgeDiameter)},
              {"particles", f.crown->particles}};
   }
   return {{"time", real(f.time)},
@@ -203,7 +204,13 @@ FrameOutcome frameFrom(const In& in) {
   f.apexHeight = in.optionalReal("apex_height");
   if (!in.at("crown").is_null()) {
     const In c = in.object("crown");
-    f.crown = Crown{c.real("height"), c.real("top_diameter"), c.optionalReal("base_diameter"), c.count("particles")};
+    Crown crown;
+    crown.height = c.real("height");
+    crown.topDiameter = c.real("top_diameter");
+    crown.baseDiameter = c.optionalReal("base_diameter");
+    crown.particles = c.count("particles");
+    crown.lamellaEdgeDiameter = c.optionalReal("lamella_edge_diameter");
+    f.crown = crown;
   }
   f.droplets = dropletFrameFrom(in.object("droplets"));
   const In e = in.object("energies");

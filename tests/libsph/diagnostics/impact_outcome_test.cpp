@@ -283,6 +283,12 @@ TEST(ImpactOutcome, BadGeometrySettingsAndFrameOrderGiveConfigErrorsNamingTheFie
   s.contactCoverage = 1.5;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/contact_coverage");
   s = OutcomeSettings{};
+  s.lamellaBinFactor = 0.0;
+  EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/lamella_bin_factor");
+  s = OutcomeSettings{};
+  s.lamellaSearchFrom = 1.0;
+  EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/lamella_search_from");
+  s = OutcomeSettings{};
   s.minDropletParticles = 0;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/min_droplet_particles");
   ImpactOutcomeAccumulator acc(geometry());

@@ -30,29 +30,31 @@ TEST(SeriesColumns, HaveTheDocumentedNamesUnitsAndNaNWhereADefinitionDoesNotAppl
   series[1].time = 0.2;
   series[1].beta = 1.5;
   series[1].apexHeight = 3e-4;
-  series[1].crown = Crown{4e-4, 5e-3, std::nullopt, 10};
+  series[1].crown = Crown{4e-4, 5e-3, std::nullopt, 10, std::nullopt};
   series[1].energies.liquidMass = 2.02;
   series[1].dropletsCounted = 3;
   series[1].droplets.deposited = 2;
   const auto cols = seriesColumns(series, Dimension::Three);
-  ASSERT_EQ(cols.size(), 20u);
+  ASSERT_EQ(cols.size(), 21u);
   EXPECT_EQ(cols[0].name, "t");
   EXPECT_EQ(cols[0].unit, "s");
   EXPECT_EQ(cols[2].name, "beta");
   EXPECT_EQ(cols[5].name, "H_c");
-  EXPECT_EQ(cols[12].name, "N_deposited");
-  EXPECT_DOUBLE_EQ(cols[12].values[1], 2.0);
-  EXPECT_EQ(cols[16].name, "E_k");
-  EXPECT_EQ(cols[16].unit, "J");
-  EXPECT_EQ(seriesColumns(series, Dimension::Two)[16].unit, "J/m");
+  EXPECT_EQ(cols[13].name, "N_deposited");
+  EXPECT_DOUBLE_EQ(cols[13].values[1], 2.0);
+  EXPECT_EQ(cols[17].name, "E_k");
+  EXPECT_EQ(cols[17].unit, "J");
+  EXPECT_EQ(seriesColumns(series, Dimension::Two)[17].unit, "J/m");
   for (const auto& c : cols) EXPECT_EQ(c.values.size(), 2u) << c.name;
   EXPECT_TRUE(std::isnan(cols[4].values[0]));   // no apex in frame 0
   EXPECT_DOUBLE_EQ(cols[4].values[1], 3e-4);
   EXPECT_TRUE(std::isnan(cols[5].values[0]));   // no crown in frame 0
   EXPECT_DOUBLE_EQ(cols[6].values[1], 5e-3);
   EXPECT_TRUE(std::isnan(cols[7].values[1]));   // crown without a base
-  EXPECT_DOUBLE_EQ(cols[10].values[1], 3.0);
-  EXPECT_NEAR(cols[19].values[1], 0.01, 1e-12);
+  EXPECT_EQ(cols[8].name, "D_lamella");
+  EXPECT_TRUE(std::isnan(cols[8].values[1]));   // nor a lamella's edge
+  EXPECT_DOUBLE_EQ(cols[11].values[1], 3.0);
+  EXPECT_NEAR(cols[20].values[1], 0.01, 1e-12);
 }
 
 TEST(SummaryFields, NameEveryNumberOfTheSummaryWithNaNForWhatDidNotHappen) {

@@ -253,5 +253,90 @@ TEST(Crown, IsAbsentOnAnUndisturbedFilmAndWhenOnlyTheDropRisesAboveIt) {
   EXPECT_FALSE(crownGeometry(c.view(), a.bodies, a.main, geometry(16 * kDx, hf), OutcomeSettings{}));
 }
 
+// A crown (cylindrical shell of radius 20 dx on a film h_f = 4 dx) whose film moves radially
+// at u(r): a lamella speeding up to its edge r_e, then a foot slowing down to rest at the base
+// R = 20 dx, at rest beyond it (a tent, u = U r / r_e inside r_e and U (R − r) / (R − r_e)
+// outside).
+Cloud lamellaCloud(Dimension dim, Real edge, Real R = 20 * kDx, Real hf = 4 * kDx) {
+  Cloud c = crownCloud(dim, R, 0.0, hf, 10.5 * kDx);
+  const int up = dim == Dimension::Three ? 2 : 1;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (c.x[i][up] > hf) continue;  // the shell and the column on the axis stay at rest
+    Vec3 d = c.x[i];
+    d[up] = 0.0;
+    const Real r = d.norm();
+    if (!(r > 0.0) || r >= R) continue;
+    const Real u = r < edge ? r / edge : (R - r) / (R - edge);
+    c.v[i] = u * d / r;
+  }
+  return c;
+}
+
+TEST(Crown, TheLamellasEdgeIsWhereItsRadialVelocityPeaksInsideTheBase) {
+  // Annuli of 2 dx from 0.2 R = 4 dx: [4, 6) dx, [6, 8) dx, …; an edge at an annulus' centre is
+  // read exactly, one elsewhere within 1.5 dx: half an annulus from the binning, and up to a
+  // further half spacing where the lattice samples the tent coarsely (2-D: two points per
+  // annulus, so at 9.6 dx the annulus [10, 12) dx has the higher mean).
+  for (const Dimension dim : {Dimension::Two, Dimension::Three}) {
+    const Real hf = 4 * kDx;
+    for (const Real edge : {11.0 * kDx, 15.0 * kDx, 12.4 * kDx, 9.6 * kDx}) {
+      const Cloud c = lamellaCloud(dim, edge);
+      const Analysed a = analyse(c);
+      const auto crown = crownGeometry(c.view(), a.bodies, a.main, geometry(20 * kDx, hf), OutcomeSettings{});
+      ASSERT_TRUE(crown && crown->baseDiameter);
+      EXPECT_NEAR(*crown->baseDiameter, 40 * kDx, 1e-9 * kDx);
+      ASSERT_TRUE(crown->lamellaEdgeDiameter) << "dim " << toInt(dim) << ", edge " << edge / kDx << " dx";
+      const Real onCentre = std::fmod(edge / kDx - 4.0, 2.0) == 1.0 ? 1e-9 : 1.5;
+      EXPECT_NEAR(0.5 * *crown->lamellaEdgeDiameter, edge, onCentre * kDx)
+          << "dim " << toInt(dim) << ", edge " << edge / kDx << " dx";
+    }
+    // Wider annuli, starting further out: [6, 10), [10, 14), [14, 18) dx; the edge at 16 dx is
+    // in the third, at its centre.
+    OutcomeSettings wide;
+    wide.lamellaBinFactor = 4.0;
+    wide.lamellaSearchFrom = 0.3;
+    const Cloud c = lamellaCloud(dim, 16 * kDx);
+    const Analysed a = analyse(c, wide);
+    const auto crown = crownGeometry(c.view(), a.bodies, a.main, geometry(20 * kDx, hf), wide);
+    ASSERT_TRUE(crown && crown->lamellaEdgeDiameter);
+    EXPECT_NEAR(*crown->lamellaEdgeDiameter, 32 * kDx, 1e-9 * kDx);
+  }
+}
+
+TEST(Crown, HasNoLamellaEdgeWithoutALamellaThatSpeedsUpOrOnADryWall) {
+  const Real hf = 4 * kDx;
+  for (const Dimension dim : {Dimension::Two, Dimension::Three}) {
+    // A film at rest: every annulus has the same mean velocity, so the peak is the first one.
+    const Cloud rest = crownCloud(dim, 20 * kDx, 0.0, hf, 10.5 * kDx);
+    Analysed a = analyse(rest);
+    auto crown = crownGeometry(rest.view(), a.bodies, a.main, geometry(20 * kDx, hf), OutcomeSettings{});
+    ASSERT_TRUE(crown && crown->baseDiameter);
+    EXPECT_FALSE(crown->lamellaEdgeDiameter) << "dim " << toInt(dim);
+    // The fastest annulus next to an empty one: no lamella inside it to have sped up. The
+    // film is cut away from 4 to 8.5 dx (the first two annuli, and clear of the lattice points
+    // on their edge at 8 dx), so its inner disc and the column on the axis are a body of their
+    // own, and the main body (the film beyond and the crown) has nothing in those annuli; the
+    // peak, at 9 dx, is in the third.
+    const Cloud tent = lamellaCloud(dim, 9 * kDx);
+    Cloud cut(dim, kDx);
+    for (std::size_t i = 0; i < tent.x.size(); ++i) {
+      Vec3 d = tent.x[i];
+      d[dim == Dimension::Three ? 2 : 1] = 0.0;
+      if (d.norm() < 4 * kDx || d.norm() >= 8.5 * kDx) cut.add(tent.x[i], tent.v[i]);
+    }
+    a = analyse(cut);
+    crown = crownGeometry(cut.view(), a.bodies, a.main, geometry(20 * kDx, hf), OutcomeSettings{});
+    ASSERT_TRUE(crown && crown->baseDiameter);
+    EXPECT_NEAR(*crown->baseDiameter, 40 * kDx, 1e-9 * kDx);
+    EXPECT_FALSE(crown->lamellaEdgeDiameter) << "dim " << toInt(dim);
+  }
+  // A dry wall: the lifted rim of a lamella has a base but no lamella edge.
+  const Cloud dry = lamellaCloud(Dimension::Three, 11 * kDx, 20 * kDx, 0.0);
+  const Analysed a = analyse(dry);
+  const auto crown = crownGeometry(dry.view(), a.bodies, a.main, geometry(20 * kDx, 0.0), OutcomeSettings{});
+  ASSERT_TRUE(crown);
+  EXPECT_FALSE(crown->lamellaEdgeDiameter);
+}
+
 }  // namespace
 }  // namespace sph::diagnostics

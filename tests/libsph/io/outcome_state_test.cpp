@@ -30,7 +30,7 @@ ImpactOutcomeAccumulator::State sample() {
   f.mainMass = 4.185611999998823e-06;
   f.mainVelocity = Vec3(1e-300, -0.0, 2.5);
   f.beta = std::numeric_limits<Real>::quiet_NaN();  // no spread factor on a film
-  f.crown = diagnostics::Crown{3.1e-4, 2.2e-3, std::nullopt, 812};
+  f.crown = diagnostics::Crown{3.1e-4, 2.2e-3, std::nullopt, 812, 1.0 / 7.0 * 1e-3};
   diagnostics::SecondaryDroplet d;
   d.body = 2;
   d.particles = 16;
@@ -69,6 +69,8 @@ TEST(OutcomeState, EveryValueReadsBackBitForBitThroughTheText) {
   EXPECT_EQ(b.series[0].dropletsCounted, 2u);
   ASSERT_TRUE(b.series[0].crown);
   EXPECT_FALSE(b.series[0].crown->baseDiameter);
+  ASSERT_TRUE(b.series[0].crown->lamellaEdgeDiameter);
+  EXPECT_TRUE(sameBits(*b.series[0].crown->lamellaEdgeDiameter, 1.0 / 7.0 * 1e-3));
   EXPECT_EQ(b.series[0].crown->particles, 812u);
   EXPECT_FALSE(b.series[0].apexHeight);
   EXPECT_FALSE(b.series[1].crown);

@@ -19,7 +19,8 @@ struct SeriesColumn {
 
 /// The columns (names follow the symbols of outcomes.md, as the outcome-table readers of
 /// libimpactmodel expect), in this order: t [s], t_star [-], beta [-], D_c [m], H_apex [m],
-/// H_c [m], D_top [m], D_base [m], main_on_wall [-] (0/1), N_s [-] (droplets in the frame),
+/// H_c [m], D_top [m], D_base [m], D_lamella [m] (the lamella's edge inside the crown base),
+/// main_on_wall [-] (0/1), N_s [-] (droplets in the frame),
 /// N_s_counted [-] (distinct droplets so far), N_fragments [-], m_s [kg], m_s_drop [kg],
 /// m_s_film [kg], E_k [J], E_p [J], m_liquid [kg], mass_error [-] (liquid mass / first
 /// frame's − 1). 2-D energies and masses are per unit depth (units then carry "/m").

@@ -46,6 +46,10 @@ struct OutcomeSettings {
   Real crownClearanceFactor = 1.0; ///< crown particles have z > h_f + this × Δx (and r > D0/2)
   Real crownTopBandFactor = 1.0;   ///< D_top averages crown particles within this × Δx of the top
   Real crownBaseBandFactor = 2.0;  ///< D_base looks at z in (h_f, h_f + this × Δx)
+  Real lamellaBinFactor = 2.0;     ///< D_lamella: radial velocity in annuli this × Δx wide
+  /// D_lamella: the annuli start at this fraction of R = D_base/2 (inside it the drop's
+  /// stagnation region, where the lamella has not yet sped up); in [0, 1).
+  Real lamellaSearchFrom = 0.2;
   std::size_t minDropletParticles = 8;  ///< N_min: smaller detached bodies are "unresolved fragments"
   Real crownHeightFraction = 0.1;  ///< a crown "forms" when H_c,max > this × D0
   Real promptSplashTimeStar = 0.5; ///< splash before this t* is "prompt", after it "crown"

@@ -37,11 +37,21 @@ struct Crown {
   /// [m]; empty when no main-body particle lies in that band.
   std::optional<Real> baseDiameter;
   std::size_t particles = 0;  ///< number of crown particles
+  /// D_lamella = 2 × the radius of the lamella's edge [m], on a wet wall: the inner end of the
+  /// foot over which the film is drawn up into the crown wall, D_base being its outer end (the
+  /// toe). The main body between lamellaSearchFrom·R and R = D_base/2 is cut into annuli of
+  /// lamellaBinFactor·Δx; the edge is the centre of the annulus whose particles have the
+  /// largest mean radial velocity (inside it the lamella still speeds outward, outside it the
+  /// crown's foot slows it down: Yarin & Weiss, J. Fluid Mech. 283, 141 (1995), §2, the
+  /// kinematic discontinuity where the lamella meets the film). Empty on a dry wall, without
+  /// a base, when fewer than three annuli hold particles, or when the peak is in the first
+  /// annulus or next to an empty one (no lamella inside it to have sped up).
+  std::optional<Real> lamellaEdgeDiameter;
 };
 
 /// The crown: main-body particles with z > h_f + crownClearanceFactor·Δx and r > D0/2
 /// (heights above the wall). Empty when there are none. Works on a dry wall too (h_f = 0:
-/// a lifted lamella rim).
+/// a lifted lamella rim), there without the lamella's edge.
 std::optional<Crown> crownGeometry(const SnapshotView& view, const LiquidBodies& bodies, const MainBody& main,
                                    const ImpactGeometry& geometry, const OutcomeSettings& settings);
 
