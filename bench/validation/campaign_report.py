@@ -539,9 +539,17 @@ def yarin_weiss_fit(c):
     t, r, cut = tr
     if len(t) < YW_MIN_FRAMES:
         return f"{len(t)} frames with a crown base (need {YW_MIN_FRAMES})"
+    fit = power_law_fits(t, r)
+    if fit is None:
+        return "crown base does not grow"
+    return dict(fit, cut=cut)
+
+
+def power_law_fits(t, r):
+    """yarin_weiss_fit's two fits of a radius r(t*) [D0]; None when r² does not grow."""
     slope, icpt = np.polyfit(t, r ** 2, 1)
     if slope <= 0:
-        return "crown base does not grow"
+        return None
     C, t0_half = math.sqrt(slope), -icpt / slope
     best = None
     for t0 in np.linspace(t[0] - 2.0, t[0] - 0.01, 400):
@@ -551,8 +559,25 @@ def yarin_weiss_fit(c):
         if best is None or sse < best[0]:
             best = (sse, p[0], math.exp(p[1]), t0)
     _, n, a, t0 = best
-    return dict(C=C, t0_half=t0_half, n=n, a=a, t0=t0, frames=len(t), t=t, r=r, cut=cut,
+    return dict(C=C, t0_half=t0_half, n=n, a=a, t0=t0, frames=len(t), t=t, r=r,
                 t0_at_edge=abs(t0 - (t[0] - 2.0)) < 1e-9)
+
+
+def lamella_edge_fit(c, base_fit):
+    """yarin_weiss_fit's fits on the lamella's edge R_l = D_lamella/2 (outcome_definitions.md;
+    records made since 2026-12-25 have it), over the frames of the base's fit that have an
+    edge: the base's cut (a droplet landing further out) ends this fit too, and the edge, read
+    in annuli of 2 Δx, is not cut on its own steps. None without the column; a text when too
+    few frames have an edge or it does not grow."""
+    if "D_lamella" not in c.series or isinstance(base_fit, str):
+        return None
+    t, rl = c.series["t_star"], c.series["D_lamella"] / (2 * c["D0"])
+    keep = np.isfinite(t) & np.isfinite(rl) & (rl > 0)
+    keep &= np.array([np.any(np.abs(base_fit["t"] - x) < 1e-9) for x in t])
+    t, rl = t[keep], rl[keep]
+    if len(t) < YW_MIN_FRAMES:
+        return f"{len(t)} frames with a lamella's edge (need {YW_MIN_FRAMES})"
+    return power_law_fits(t, rl) or "the lamella's edge does not grow"
 
 
 def windowed_exponents(fit):
@@ -1078,6 +1103,7 @@ class Report:
                      nr or combine(per_c))
         md += self.without_outcome_lines(without_outcome)
         md += self.windowed_exponent_table()
+        md += self.lamella_edge_table()
         md += ["", "![crown radius](img/campaign_crown_radius.png)", ""]
         self.plot_crown_radius()
         self.crown_base_sensitivity()
@@ -1173,6 +1199,44 @@ class Report:
             out.append(f"| {name} | {L} | " + " | ".join("–" if n is None else f"{n:.2f}"
                                                         for n in windowed_exponents(fit)) + " |")
         return out
+
+    def lamella_edge_table(self):
+        """The lamella's edge R_l = D_lamella/2 of the fitted cases whose records have it, fitted
+        as the base (lamella_edge_fit): shown, not judged (outcomes.md's crown base is D_base)."""
+        if not self.yw:
+            return []
+        out = ["", "### The lamella's edge: the crown's foot from the inside", "",
+               "D_base is read where the film's surface first rises: the outer end (toe) of a foot over which "
+               "the film is drawn up into the crown wall. The lamella's edge R_l = D_lamella/2 is its inner end, "
+               "where the lamella's radial velocity peaks (docs/outcome_definitions.md; Yarin–Weiss's kinematic "
+               "discontinuity). Fitted as R over the same frames (exponent n with t0* free; C with the exponent "
+               "held at ½) against the same (2/(3δ))^¼; the foot is R − R_l. Shown, not judged: the targets "
+               "above are on D_base, as outcomes.md defines the crown base. Records made before 2026-12-25 "
+               "have no D_lamella; `sph_crown_remeasure` measures it on a case's snapshots or saves.", ""]
+        times = (1.0, 2.0, 3.0, 4.0)
+        rows = []
+        for (L, name), (c, fit) in self.yw.items():
+            lf = lamella_edge_fit(c, fit)
+            if lf is None:
+                continue
+            if isinstance(lf, str):
+                rows.append(f"| {name} | {L} | {c['delta']:.3f} | {lf} | – | – | – | – | – | – |")
+                continue
+            cyw = yarin_weiss(c["delta"])
+            edge = [nearest(lf["t"], lf["r"], ts) for ts in times]
+            base = crown_base_at(fit, times)
+            foot = [b - e for b, e in zip(base, edge)]
+            win = " / ".join("–" if n is None else f"{n:.2f}" for n in windowed_exponents(lf))
+            rows.append(f"| {name} | {L} | {c['delta']:.3f} | {lf['frames']} ({lf['t'][0]:.2f}–{lf['t'][-1]:.2f}) "
+                        f"| {lf['n']:.3f} | {win} | {lf['C']:.3f} | {pct(lf['C'] / cyw - 1)} | "
+                        + ", ".join(fmt(e, 3) for e in edge) + " | " + ", ".join(fmt(f, 3) for f in foot) + " |")
+        if not rows:
+            return out + ["No fitted case's record has D_lamella yet."]
+        heads = ", ".join(f"{ts:g}" for ts in times)
+        wins = " / ".join(f"{lo:g}–{hi:g}" for lo, hi in YW_WINDOWS)
+        return out + [f"| case | D/Δx | δ | frames (t*) | n | n over t* {wins} | C | C vs YW | R_l/D0 at t* = {heads} "
+                      f"| foot (R − R_l)/D0 at t* = {heads} |",
+                      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"] + rows
 
     @staticmethod
     def without_outcome_lines(cases):
