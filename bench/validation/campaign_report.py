@@ -373,6 +373,33 @@ def records_made_by(cases, writers=()):
     return "records made by commit " + ", ".join(parts)
 
 
+REMEASURED = "crown_remeasure"  # FOLDER/crown_remeasure/<hash>.csv: a case's crowns measured again
+
+
+def with_remeasured_edge(c):
+    """A record made before D_lamella existed, with the lamella's edge measured again on the
+    case's particle files (`sph_crown_remeasure CASE.json FILES -o FOLDER/crown_remeasure/<hash>.csv`)
+    merged into its series at the frames of those files (NaN at the others). The files' D_base
+    must be the record's: they were measured with the record's definitions, on its frames."""
+    path = c.folder / REMEASURED / f"{c.row.get('hash')}.csv"
+    if "D_lamella" in c.series or not path.exists() or "t_star" not in c.series:
+        return c
+    lines = [ln for ln in path.read_text().splitlines() if ln and not ln.startswith("#")]
+    t, base = c.series["t_star"], c.series.get("D_base")
+    edge = np.full(len(t), np.nan)
+    for r in csv.DictReader(lines):
+        k = int(np.argmin(np.abs(t - float(r["t_star"])))) if len(t) else -1
+        if k < 0 or abs(t[k] - float(r["t_star"])) > 1e-6:
+            raise SystemExit(f"campaign_report: {path}: {r['file']} is at t* = {r['t_star']}, no frame of the record")
+        rb = number(r["D_base"])
+        if base is not None and not (np.isnan(rb) and np.isnan(base[k])) and not abs(rb - base[k]) <= 1e-9 * abs(base[k]):
+            raise SystemExit(f"campaign_report: {path}: D_base {rb} at t* = {r['t_star']} is not the record's "
+                             f"{base[k]} (measured with other definitions, or of another case)")
+        edge[k] = number(r["D_lamella"])
+    c.series["D_lamella"] = edge
+    return c
+
+
 def read_folder(folder):
     folder = pathlib.Path(folder)
     js, cs = folder / "outcomes.json", folder / "outcomes.csv"
@@ -380,7 +407,8 @@ def read_folder(folder):
         doc = json.loads(js.read_text())
         meta = {k: doc.get(k) for k in ("sph_version", "solver_version", "git_commit", "batch", "name",
                                         "format_version", "outcome_format_version")}
-        return [Case({k: v for k, v in r.items() if k != "time_series"}, r.get("time_series"), folder)
+        return [with_remeasured_edge(Case({k: v for k, v in r.items() if k != "time_series"}, r.get("time_series"),
+                                          folder))
                 for r in doc.get("cases", [])], meta
     if cs.exists():
         lines = [ln for ln in cs.read_text().splitlines() if ln and not ln.startswith("#")]
@@ -1168,6 +1196,12 @@ class Report:
             last = " (the last frame)" if c["t_star_H_max"] >= c["t_star_end"] - 1e-6 else ""
             md.append(f"- {labels[c]}: {fit}; c0 = {c['c0']:.1f} m/s; {c['regime']}, H_c,max/D0 = "
                       f"{c['H_c_max'] / c['D0']:.3f} at t* = {c['t_star_H_max']:.2f}{last}.")
+        edge = self.lamella_edge_rows([(labels[c], c.level, c, fits[c]) for c in cases])
+        if edge:
+            md += ["", "The lamella's edge R_l = D_lamella/2 of the study cases that have it (§5, \"The lamella's "
+                   "edge\"; for records made before it, measured again on the case's snapshots or saves by "
+                   f"`sph_crown_remeasure`, in `{REMEASURED}/<hash>.csv` beside the table), fitted over the "
+                   "frames of the base's fit that have an edge:", ""] + edge
         md += ["", "![crown base sensitivity](img/campaign_crown_base_sensitivity.png)", ""]
         fig, ax = plt.subplots(figsize=(6, 6.5))
         for c in cases:
@@ -1201,10 +1235,10 @@ class Report:
         return out
 
     def lamella_edge_table(self):
-        """The lamella's edge R_l = D_lamella/2 of the fitted cases whose records have it, fitted
-        as the base (lamella_edge_fit): shown, not judged (outcomes.md's crown base is D_base)."""
+        """The lamella's edge of the level cases fitted in §5 (lamella_edge_rows)."""
         if not self.yw:
             return []
+        rows = self.lamella_edge_rows([(name, L, c, fit) for (L, name), (c, fit) in self.yw.items()])
         out = ["", "### The lamella's edge: the crown's foot from the inside", "",
                "D_base is read where the film's surface first rises: the outer end (toe) of a foot over which "
                "the film is drawn up into the crown wall. The lamella's edge R_l = D_lamella/2 is its inner end, "
@@ -1213,9 +1247,15 @@ class Report:
                "held at ½) against the same (2/(3δ))^¼; the foot is R − R_l. Shown, not judged: the targets "
                "above are on D_base, as outcomes.md defines the crown base. Records made before 2026-12-25 "
                "have no D_lamella; `sph_crown_remeasure` measures it on a case's snapshots or saves.", ""]
-        times = (1.0, 2.0, 3.0, 4.0)
+        return out + (rows or ["No fitted case's record has D_lamella yet."])
+
+    @staticmethod
+    def lamella_edge_rows(fitted, times=(1.0, 2.0, 3.0, 4.0)):
+        """The table of the lamella's edge R_l = D_lamella/2 of the cases (label, D/Δx, case, its
+        base's fit) that have it, fitted as the base over the base's frames (lamella_edge_fit);
+        [] when none has it. Shown, not judged (outcomes.md's crown base is D_base)."""
         rows = []
-        for (L, name), (c, fit) in self.yw.items():
+        for name, L, c, fit in fitted:
             lf = lamella_edge_fit(c, fit)
             if lf is None:
                 continue
@@ -1231,12 +1271,12 @@ class Report:
                         f"| {lf['n']:.3f} | {win} | {lf['C']:.3f} | {pct(lf['C'] / cyw - 1)} | "
                         + ", ".join(fmt(e, 3) for e in edge) + " | " + ", ".join(fmt(f, 3) for f in foot) + " |")
         if not rows:
-            return out + ["No fitted case's record has D_lamella yet."]
+            return []
         heads = ", ".join(f"{ts:g}" for ts in times)
         wins = " / ".join(f"{lo:g}–{hi:g}" for lo, hi in YW_WINDOWS)
-        return out + [f"| case | D/Δx | δ | frames (t*) | n | n over t* {wins} | C | C vs YW | R_l/D0 at t* = {heads} "
-                      f"| foot (R − R_l)/D0 at t* = {heads} |",
-                      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"] + rows
+        return [f"| case | D/Δx | δ | frames (t*) | n | n over t* {wins} | C | C vs YW | R_l/D0 at t* = {heads} "
+                f"| foot (R − R_l)/D0 at t* = {heads} |",
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"] + rows
 
     @staticmethod
     def without_outcome_lines(cases):

@@ -41,6 +41,7 @@ void OutcomeSettings::validate() const {
   requirePositive(crownTopBandFactor, "/outcomes/crown_top_band_factor", "[-] (multiple of dx)");
   requirePositive(crownBaseBandFactor, "/outcomes/crown_base_band_factor", "[-] (multiple of dx)");
   requirePositive(lamellaBinFactor, "/outcomes/lamella_bin_factor", "[-] (multiple of dx)");
+  requirePositive(lamellaLayerFactor, "/outcomes/lamella_layer_factor", "[-] (multiple of dx)");
   if (!(lamellaSearchFrom >= 0.0 && lamellaSearchFrom < 1.0)) {
     throw ConfigError("/outcomes/lamella_search_from", "must be in [0, 1) [-] (fraction of the crown base radius), got " +
                                                          number(lamellaSearchFrom));

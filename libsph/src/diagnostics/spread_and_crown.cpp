@@ -80,14 +80,14 @@ Real coverageFront(const std::vector<std::pair<Real, Real>>& offsets, Real dx, R
 /// Radius [m] of the lamella's edge inside the crown base radius `base` (see
 /// Crown::lamellaEdgeDiameter): the centre of the annulus of the main body's particles with the
 /// largest mean radial velocity, over annuli [lo, lo + w) from lo = lamellaSearchFrom·base
-/// that end at or inside `base`.
+/// that end at or inside `base`, when every annulus out to it holds a layer.
 std::optional<Real> lamellaEdgeRadius(const SnapshotView& view, std::span<const std::uint32_t> members,
                                       const ImpactGeometry& geometry, const OutcomeSettings& settings, Real base) {
   const Real width = settings.lamellaBinFactor * geometry.dx;
   const Real from = settings.lamellaSearchFrom * base;
   if (!(base - from >= width)) return std::nullopt;  // not one whole annulus
   const auto bins = static_cast<std::size_t>(std::floor((base - from) / width * (1.0 + 1e-12)));
-  std::vector<Real> sum(bins, 0.0);
+  std::vector<Real> sum(bins, 0.0), volume(bins, 0.0);
   std::vector<std::size_t> count(bins, 0);
   const int up = view.vertical();
   for (const auto i : members) {
@@ -99,6 +99,7 @@ std::optional<Real> lamellaEdgeRadius(const SnapshotView& view, std::span<const 
     const auto k = static_cast<std::size_t>(std::floor((r - from) / width));
     if (k >= bins) continue;
     sum[k] += view.v[i].dot(d) / r;  // the radial (horizontal, outward) velocity
+    volume[k] += view.m[i] / view.rho[i];
     ++count[k];
   }
   std::optional<std::size_t> peak;
@@ -109,7 +110,16 @@ std::optional<Real> lamellaEdgeRadius(const SnapshotView& view, std::span<const 
     const Real mean = sum[k] / static_cast<Real>(count[k]);
     if (!peak || mean > sum[*peak] / static_cast<Real>(count[*peak])) peak = k;
   }
-  if (filled < 3 || *peak == 0 || count[*peak - 1] == 0) return std::nullopt;
+  if (filled < 3 || *peak == 0) return std::nullopt;
+  // The lamella is whole out to its edge: each annulus's liquid, spread over its area (in 2-D
+  // over its two strips of the line, per unit depth), is at least lamellaLayerFactor·Δx thick.
+  // A layer thinner than a particle is no longer a layer: it breaks into stray particles, and
+  // the velocity peak of what is left, or of the foot, is not the edge of a lamella.
+  for (std::size_t k = 0; k <= *peak; ++k) {
+    const Real lo = from + static_cast<Real>(k) * width, hi = lo + width;
+    const Real area = view.dims() == 3 ? kPi * (hi * hi - lo * lo) : 2.0 * width;
+    if (volume[k] / area < settings.lamellaLayerFactor * geometry.dx * (1.0 - kBandRoundOff)) return std::nullopt;
+  }
   return from + (static_cast<Real>(*peak) + 0.5) * width;
 }
 

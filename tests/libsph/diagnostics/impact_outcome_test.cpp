@@ -286,6 +286,9 @@ TEST(ImpactOutcome, BadGeometrySettingsAndFrameOrderGiveConfigErrorsNamingTheFie
   s.lamellaBinFactor = 0.0;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/lamella_bin_factor");
   s = OutcomeSettings{};
+  s.lamellaLayerFactor = -1.0;
+  EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/lamella_layer_factor");
+  s = OutcomeSettings{};
   s.lamellaSearchFrom = 1.0;
   EXPECT_EQ(pathOf([&] { ImpactOutcomeAccumulator a(geometry(), s); }), "/outcomes/lamella_search_from");
   s = OutcomeSettings{};

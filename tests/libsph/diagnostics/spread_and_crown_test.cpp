@@ -303,7 +303,7 @@ TEST(Crown, TheLamellasEdgeIsWhereItsRadialVelocityPeaksInsideTheBase) {
   }
 }
 
-TEST(Crown, HasNoLamellaEdgeWithoutALamellaThatSpeedsUpOrOnADryWall) {
+TEST(Crown, HasNoLamellaEdgeWithoutAWholeLamellaThatSpeedsUpOrOnADryWall) {
   const Real hf = 4 * kDx;
   for (const Dimension dim : {Dimension::Two, Dimension::Three}) {
     // A film at rest: every annulus has the same mean velocity, so the peak is the first one.
@@ -328,6 +328,26 @@ TEST(Crown, HasNoLamellaEdgeWithoutALamellaThatSpeedsUpOrOnADryWall) {
     crown = crownGeometry(cut.view(), a.bodies, a.main, geometry(20 * kDx, hf), OutcomeSettings{});
     ASSERT_TRUE(crown && crown->baseDiameter);
     EXPECT_NEAR(*crown->baseDiameter, 40 * kDx, 1e-9 * kDx);
+    EXPECT_FALSE(crown->lamellaEdgeDiameter) << "dim " << toInt(dim);
+    // A lamella thinned to its two lowest layers inside 12 dx (the film is 4): whole with the
+    // default of one layer, broken when every annulus must hold three (lamellaLayerFactor).
+    const Cloud full = lamellaCloud(dim, 15 * kDx);
+    Cloud thin(dim, kDx);
+    for (std::size_t i = 0; i < full.x.size(); ++i) {
+      Vec3 h = full.x[i];
+      const Real z = h[dim == Dimension::Three ? 2 : 1];
+      h[dim == Dimension::Three ? 2 : 1] = 0.0;
+      if (h.norm() >= 4 * kDx && h.norm() < 12 * kDx && z > 2 * kDx && z < hf) continue;
+      thin.add(full.x[i], full.v[i]);
+    }
+    a = analyse(thin);
+    crown = crownGeometry(thin.view(), a.bodies, a.main, geometry(20 * kDx, hf), OutcomeSettings{});
+    ASSERT_TRUE(crown && crown->lamellaEdgeDiameter) << "dim " << toInt(dim);
+    EXPECT_NEAR(*crown->lamellaEdgeDiameter, 30 * kDx, 1e-9 * kDx);
+    OutcomeSettings thick;
+    thick.lamellaLayerFactor = 3.0;
+    crown = crownGeometry(thin.view(), a.bodies, a.main, geometry(20 * kDx, hf), thick);
+    ASSERT_TRUE(crown && crown->baseDiameter);
     EXPECT_FALSE(crown->lamellaEdgeDiameter) << "dim " << toInt(dim);
   }
   // A dry wall: the lifted rim of a lamella has a base but no lamella edge.

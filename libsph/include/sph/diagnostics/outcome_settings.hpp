@@ -50,6 +50,9 @@ struct OutcomeSettings {
   /// D_lamella: the annuli start at this fraction of R = D_base/2 (inside it the drop's
   /// stagnation region, where the lamella has not yet sped up); in [0, 1).
   Real lamellaSearchFrom = 0.2;
+  /// D_lamella: every annulus out to the edge must hold at least this × Δx of liquid (its
+  /// particles' volume over its area), or the lamella has broken and has no edge.
+  Real lamellaLayerFactor = 1.0;
   std::size_t minDropletParticles = 8;  ///< N_min: smaller detached bodies are "unresolved fragments"
   Real crownHeightFraction = 0.1;  ///< a crown "forms" when H_c,max > this × D0
   Real promptSplashTimeStar = 0.5; ///< splash before this t* is "prompt", after it "crown"

@@ -44,8 +44,10 @@ struct Crown {
   /// largest mean radial velocity (inside it the lamella still speeds outward, outside it the
   /// crown's foot slows it down: Yarin & Weiss, J. Fluid Mech. 283, 141 (1995), §2, the
   /// kinematic discontinuity where the lamella meets the film). Empty on a dry wall, without
-  /// a base, when fewer than three annuli hold particles, or when the peak is in the first
-  /// annulus or next to an empty one (no lamella inside it to have sped up).
+  /// a base, when fewer than three annuli hold particles, when the peak is in the first
+  /// annulus (no lamella inside it to have sped up), or when an annulus out to the peak holds
+  /// less than lamellaLayerFactor·Δx of liquid (the lamella has broken: a layer thinner than a
+  /// particle is stray particles, not a lamella).
   std::optional<Real> lamellaEdgeDiameter;
 };
 
