@@ -8,9 +8,10 @@
 //
 // CASE.json is the case's record (DIR/cases/<hash>.json): its "impact" block rebuilds the
 // case (sph::buildImpactCase), which gives the outcome geometry (Δx, D0, U, h_f, the axis),
-// the time of first contact and, with mirror planes, the planes. The particles are unfolded
-// across the planes as sph-batch does before it measures (sph/simulation/impact_case.cpp,
-// runImpact), so a file's readings are those sph-batch takes in the frame of its time.
+// the time of first contact and, with mirror planes, the planes. A save holds the region
+// between the planes, and is unfolded across them as sph-batch does before it measures
+// (sph/simulation/impact_case.cpp, runImpact); a snapshot already holds the unfolded whole
+// flow (apps/sph-batch). So a file's readings are those sph-batch takes in the frame of its time.
 //
 // Columns: file, t [s] (from contact), t_star, H_c, D_top, D_base, D_lamella [m] (nan: none in
 // this frame), crown_particles.
@@ -45,6 +46,9 @@ int usage(int rc) {
 struct ParticleFile {
   sph::ParticleSet particles;
   Real time = 0.0;
+  /// A snapshot of sph-batch between mirror planes holds the unfolded whole flow (what the
+  /// outcomes were measured on); a checkpoint holds the owned region between the planes.
+  bool unfolded = false;
 };
 
 ParticleFile readParticleFile(const std::string& path) {
@@ -74,6 +78,7 @@ ParticleFile readParticleFile(const std::string& path) {
   out.particles.assign(std::move(x), std::move(v), std::move(a), std::move(rho), std::move(p), std::move(m),
                        std::move(kind), std::move(id), std::move(block));
   out.time = h5.realAttribute("time");
+  out.unfolded = format == "sph-snapshot";
   return out;
 }
 
@@ -128,7 +133,7 @@ int main(int argc, char** argv) {
     std::fprintf(sink, "file,t,t_star,H_c,D_top,D_base,D_lamella,crown_particles\n");
     for (const auto& file : files) {
       const ParticleFile pf = readParticleFile(file);
-      const sph::ParticleSet unfolded = planes.empty() ? pf.particles : planes.unfold(pf.particles);
+      const sph::ParticleSet unfolded = planes.empty() || pf.unfolded ? pf.particles : planes.unfold(pf.particles);
       const auto view = sph::diagnostics::viewOf(unfolded, cfg.numerics.dimension, {}, &whole);
       const auto bodies = sph::diagnostics::findLiquidBodies(view, settings.linkLengthFactor * g.dx);
       const auto main = sph::diagnostics::findMainBody(bodies, g, settings);

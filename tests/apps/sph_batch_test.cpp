@@ -440,7 +440,7 @@ TEST(SphBatch, EachRowNamesTheBuildThatMadeItsRecord) {
 // snapshots a batch left: with the definitions sph-batch measured with, it gives the record's
 // crown frame by frame, on the whole domain and between mirror planes (unfolded as sph-batch
 // unfolds them). The case's crown has a lamella's edge (D_lamella) in some frames.
-TEST(SphBatch, TheCrownMeasuredAgainOnTheSnapshotsIsTheRecordsFrameByFrame) {
+TEST(SphBatch, TheCrownMeasuredAgainOnSnapshotsAndSavesIsTheRecordsFrameByFrame) {
   const fs::path d = workDir("crown_remeasure");
   const std::string batch = (kCases / "mid_case_batch.json").string();
   ASSERT_EQ(run(batch + " -o " + (d / "run").string() + " --threads 1 --snapshots --checkpoint-every 0", d / "run.txt"), 0)
@@ -476,6 +476,51 @@ TEST(SphBatch, TheCrownMeasuredAgainOnTheSnapshotsIsTheRecordsFrameByFrame) {
       if (!ts["D_lamella"][k].is_null()) ++withEdge;
     }
     EXPECT_GE(withEdge, 3u) << name << ": the comparison needs frames with a lamella's edge";
+  }
+  // A save holds the region between the mirror planes (a snapshot the unfolded whole flow): the
+  // tool unfolds it, and its crown is the record's at the save's frame and the snapshot's of
+  // that frame, particle for particle. The mirrored case alone, killed after its 9th save
+  // (t* = 0.7, a crown with a lamella's edge), then finished.
+  json mirrored = json::parse(slurp(batch));
+  mirrored["cases"] = json::array({mirrored["cases"][1]});
+  std::ofstream(d / "mirrored.json") << mirrored.dump();
+  const std::string saved = (d / "mirrored.json").string() + " -o " + (d / "saved").string() + " --threads 1 --snapshots";
+  ASSERT_EQ(run(saved + " --checkpoint-every 1e-9 --abort-after-checkpoints 9", d / "saved1.txt"), 75) << slurp(d / "saved1.txt");
+  const fs::path save = d / "save.h5";
+  fs::copy_file(fs::directory_iterator(d / "saved" / "partial")->path(), save);
+  ASSERT_EQ(run(saved, d / "saved2.txt"), 0) << slurp(d / "saved2.txt");
+  const auto savedRows = table(d / "saved" / "outcomes.csv");
+  const fs::path record = d / "saved" / "cases" / (cellOf(savedRows, 1, "hash") + ".json");
+  const fs::path csv = d / "save.csv";
+  std::string snapshotsOfRun;
+  for (const auto& e : fs::directory_iterator(d / "saved" / "snapshots" / "wet-splash-mirror" / "snapshots")) {
+    snapshotsOfRun.append(" \"").append(e.path().string()).append("\"");
+  }
+  const std::string cmd = std::string(SPH_SANITIZER_ENV) + "\"" + SPH_CROWN_REMEASURE + "\" \"" + record.string() + "\" \"" +
+                          save.string() + "\"" + snapshotsOfRun + " -o \"" + csv.string() + "\" > \"" +
+                          (d / "tool.txt").string() + "\" 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "tool.txt");
+  const auto measured = table(csv);
+  ASSERT_EQ(measured.size(), 19u);  // the header, the save and 17 snapshots
+  std::size_t sameFrame = 0;
+  for (std::size_t r = 2; r < measured.size(); ++r) {
+    if (cellOf(measured, r, "t") != cellOf(measured, 1, "t")) continue;
+    ++sameFrame;
+    EXPECT_EQ(cellOf(measured, r, "crown_particles"), cellOf(measured, 1, "crown_particles")) << "the save unfolded";
+    for (const char* col : {"H_c", "D_top", "D_base", "D_lamella"}) {
+      const double a = std::stod(cellOf(measured, 1, col)), b = std::stod(cellOf(measured, r, col));
+      EXPECT_NEAR(a, b, 1e-9 * std::abs(b)) << col << ": the save against the snapshot of its frame";
+    }
+  }
+  EXPECT_EQ(sameFrame, 1u) << "one snapshot at the save's frame";
+  const json ts = json::parse(slurp(record))["time_series"];
+  const double t = std::stod(cellOf(measured, 1, "t"));
+  std::size_t k = 0;
+  while (k < ts["t"].size() && std::abs(ts["t"][k].get<double>() - t) > 1e-12) ++k;
+  ASSERT_LT(k, ts["t"].size()) << "no frame at the save's t = " << t;
+  for (const char* col : {"H_c", "D_base", "D_lamella"}) {
+    ASSERT_FALSE(ts[col][k].is_null()) << col << " at t* = " << ts["t_star"][k];
+    EXPECT_NEAR(std::stod(cellOf(measured, 1, col)), ts[col][k].get<double>(), 1e-9 * ts[col][k].get<double>()) << col;
   }
 }
 #endif
