@@ -76,6 +76,7 @@ YW_WINDOWS = ((0.2, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.5), (4.5, 6.0))  # loc
 YW_FALL_DX = 0.5              # a fall of R by more than half a particle spacing ends the fit (see crown_radius)
 YW_JUMP = 2.0                 # a step of R above twice the largest of the last YW_JUMP_FRAMES ends the fit ...
 YW_JUMP_FRAMES = 5            # ... (half a t* at the campaign's output interval) ...
+EDGE_N_FROM = 1.0              # the lamella's edge: its exponent from the frames with t* >= this (lamella_edge_fit)
 YW_JUMP_MIN_DX = 2.0          # ... when it is also above two particle spacings (see crown_radius)
 COSSALI_TOL = 0.15            # §4: splash onset in K within 15 % of K_c
 COSSALI_OH_MIN = 7e-3         # §4: the Oh range usually quoted for Cossali's fit
@@ -605,7 +606,16 @@ def lamella_edge_fit(c, base_fit):
     t, rl = t[keep], rl[keep]
     if len(t) < YW_MIN_FRAMES:
         return f"{len(t)} frames with a lamella's edge (need {YW_MIN_FRAMES})"
-    return power_law_fits(t, rl) or "the lamella's edge does not grow"
+    fit = power_law_fits(t, rl)
+    if fit is None:
+        return "the lamella's edge does not grow"
+    # Before the crown has formed (t* < EDGE_N_FROM) the edge is slow (local exponent 0.26 at
+    # t* = 0.2–1 in the ideal case at D/dx = 32) and follows no power law, and a free t0* then
+    # runs to the edge of its scan (n = 1.2 there); the edge's exponent is the log-log slope
+    # from contact over the later frames, as crown_jump.py's fits.
+    late = t >= EDGE_N_FROM - 1e-9
+    fit["n_late"] = float(np.polyfit(np.log(t[late]), np.log(rl[late]), 1)[0]) if late.sum() >= 3 else None
+    return fit
 
 
 def windowed_exponents(fit):
@@ -1243,8 +1253,10 @@ class Report:
                "D_base is read where the film's surface first rises: the outer end (toe) of a foot over which "
                "the film is drawn up into the crown wall. The lamella's edge R_l = D_lamella/2 is its inner end, "
                "where the lamella's radial velocity peaks (docs/outcome_definitions.md; Yarin–Weiss's kinematic "
-               "discontinuity). Fitted as R over the same frames (exponent n with t0* free; C with the exponent "
-               "held at ½) against the same (2/(3δ))^¼; the foot is R − R_l. Shown, not judged: the targets "
+               "discontinuity). Fitted over the base's frames: C with the exponent held at ½, against the same "
+               "(2/(3δ))^¼, and the exponent n as the log-log slope from contact over the frames from "
+               f"t* = {EDGE_N_FROM:g} on (before the crown has formed the edge follows no power law, and a free t0* "
+               "runs to the edge of its scan); the foot is R − R_l. Shown, not judged: the targets "
                "above are on D_base, as outcomes.md defines the crown base. Records made before 2026-12-25 "
                "have no D_lamella; `sph_crown_remeasure` measures it on a case's snapshots or saves.", ""]
         return out + (rows or ["No fitted case's record has D_lamella yet."])
@@ -1267,14 +1279,15 @@ class Report:
             base = crown_base_at(fit, times)
             foot = [b - e for b, e in zip(base, edge)]
             win = " / ".join("–" if n is None else f"{n:.2f}" for n in windowed_exponents(lf))
+            n_late = "–" if lf["n_late"] is None else f"{lf['n_late']:.3f}"
             rows.append(f"| {name} | {L} | {c['delta']:.3f} | {lf['frames']} ({lf['t'][0]:.2f}–{lf['t'][-1]:.2f}) "
-                        f"| {lf['n']:.3f} | {win} | {lf['C']:.3f} | {pct(lf['C'] / cyw - 1)} | "
+                        f"| {n_late} | {win} | {lf['C']:.3f} | {pct(lf['C'] / cyw - 1)} | "
                         + ", ".join(fmt(e, 3) for e in edge) + " | " + ", ".join(fmt(f, 3) for f in foot) + " |")
         if not rows:
             return []
         heads = ", ".join(f"{ts:g}" for ts in times)
         wins = " / ".join(f"{lo:g}–{hi:g}" for lo, hi in YW_WINDOWS)
-        return [f"| case | D/Δx | δ | frames (t*) | n | n over t* {wins} | C | C vs YW | R_l/D0 at t* = {heads} "
+        return [f"| case | D/Δx | δ | frames (t*) | n from t* = {EDGE_N_FROM:g} | n over t* {wins} | C | C vs YW | R_l/D0 at t* = {heads} "
                 f"| foot (R − R_l)/D0 at t* = {heads} |",
                 "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"] + rows
 

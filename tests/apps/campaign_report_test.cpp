@@ -1230,11 +1230,11 @@ std::string g3(double x) {
   return b;
 }
 
-// The lamella's edge R_l = D_lamella/2 is fitted as the base is, over the base's frames: a
-// crown whose base follows Yarin–Weiss (wetCase: R = C_YW (t* − 0.1)^½ to t* = 2.4, a droplet
-// landing far out after it) and whose lamella ends at 0.6 R from t* = 0.5 on. The table gives
-// its C exactly (0.6 C_YW, −40 %), n = ½, the frames of the base's fit that have an edge, and
-// the foot R − R_l = 0.4 R. A record without the column (made before D_lamella) has no row.
+// The lamella's edge R_l = D_lamella/2 is fitted over the base's frames: a crown whose base
+// follows Yarin–Weiss (wetCase: R = C_YW (t* − 0.1)^½ to t* = 2.4, a droplet landing far out
+// after it) and whose lamella ends at R_l = 0.6 C_YW t*^½ from t* = 0.5 on. The table gives its
+// C exactly (0.6 C_YW, −40 %), n = ½ from t* = 1, the frames of the base's fit that have an
+// edge, and the foot R − R_l. A record without the column (made before D_lamella) has no row.
 TEST(CampaignReport, TheLamellasEdgeIsFittedOverTheBasesFramesBesideTheBase) {
   const fs::path d = workDir("lamella_edge");
   json withEdge = wetCase("wet_water_edge", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
@@ -1244,7 +1244,7 @@ TEST(CampaignReport, TheLamellasEdgeIsFittedOverTheBasesFramesBesideTheBase) {
   for (std::size_t i = 0; i < ts["t_star"].size(); ++i) {
     const double t = ts["t_star"][i].get<double>();
     // Beyond t* = 2.4 the edge stays on the crown, but the base's fit has ended there.
-    ts["D_lamella"].push_back(t >= 0.45 ? json(2.0 * 0.6 * cyw * d0 * std::sqrt(t - 0.1)) : json(nullptr));
+    ts["D_lamella"].push_back(t >= 0.45 ? json(2.0 * 0.6 * cyw * d0 * std::sqrt(t)) : json(nullptr));
   }
   const json without = wetCase("wet_water_no_edge", "water", 998, 1.0e-3, 0.0728, 300.0, 1.0e9);
   writeTable(d / "res16", json::array({withEdge, without}));
@@ -1255,12 +1255,12 @@ TEST(CampaignReport, TheLamellasEdgeIsFittedOverTheBasesFramesBesideTheBase) {
   const auto row = cells(caseLine(md, section, "wet_water_edge"));
   ASSERT_EQ(row.size(), 10u) << caseLine(md, section, "wet_water_edge");
   EXPECT_EQ(row[3], "20 (0.50–2.40)");
-  EXPECT_NEAR(std::stod(row[4]), 0.5, 0.01) << "n with t0* free";
+  EXPECT_EQ(row[4], "0.500") << "n, log-log from t* = 1";
   EXPECT_NEAR(std::stod(row[6]), 0.6 * cyw, 5e-4) << "C, the exponent held at ½ (three places)";
   EXPECT_EQ(row[7], "-40.0 %");
-  EXPECT_EQ(row[8], g3(0.6 * cyw * std::sqrt(0.9)) + ", " + g3(0.6 * cyw * std::sqrt(1.9)) + ", –, –")
+  EXPECT_EQ(row[8], g3(0.6 * cyw) + ", " + g3(0.6 * cyw * std::sqrt(2.0)) + ", –, –")
       << "R_l/D0 at t* = 1 and 2; none after the base's fit ended";
-  EXPECT_EQ(row[9], g3(0.4 * cyw * std::sqrt(0.9)) + ", " + g3(0.4 * cyw * std::sqrt(1.9)) + ", –, –");
+  EXPECT_EQ(row[9], g3(cyw * (std::sqrt(0.9) - 0.6)) + ", " + g3(cyw * (std::sqrt(1.9) - 0.6 * std::sqrt(2.0))) + ", –, –");
   const auto from = md.find(section);
   const std::string table = md.substr(from, md.find("\n#", from + 1) - from);  // to the next heading
   EXPECT_FALSE(contains(table, "| wet_water_no_edge |")) << "a record without D_lamella: " << table;
