@@ -24,6 +24,9 @@ namespace {
 
 // The outcome definitions a record was measured with; a record of another version runs again.
 // 1.1: the 3-D contact diameter is the coverage front (docs/outcome_definitions.md).
+// A new reading beside the others (D_lamella, 2026-12-25) changes no definition a record was
+// measured with, so it keeps the version: an older record keeps its row, without the column
+// (sph_crown_remeasure measures it on the case's snapshots or saves).
 constexpr const char* kOutcomeFormatVersion = "1.2";
 // The tables' layout. 1.3: every row names the build that made its record (sph_version,
 // git_commit, build_fingerprint) and no header names the build that wrote the table, so a
